@@ -1,0 +1,8 @@
+file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(_srcs)
+  add_executable(tcsim_bench ${_srcs})
+  target_compile_options(tcsim_bench PRIVATE ${TCSIM_WARNINGS})
+  target_link_libraries(tcsim_bench PRIVATE tcsim_core benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(tcsim_bench PRIVATE TCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(tcsim_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endif()
