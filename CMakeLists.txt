@@ -22,26 +22,45 @@ find_package(benchmark QUIET)
 
 set(TCSIM_WARNINGS -Wall -Wextra -Wpedantic)
 
-# One library per architectural layer would force a strict dependency order the models do not
-# have (controllers plug into the engine, the engine runs the models); one core library keeps the
-# layout in the folders and the linking simple.
-file(GLOB_RECURSE TCSIM_CORE_SOURCES CONFIGURE_DEPENDS
-     src/engine/*.cpp src/grid/*.cpp src/machines/*.cpp src/tcsc/*.cpp
-     src/control/*.cpp src/io/*.cpp src/analysis/*.cpp src/app/*.cpp)
-list(FILTER TCSIM_CORE_SOURCES EXCLUDE REGEX "src/app/main\\.cpp$")
-add_library(tcsim_core STATIC ${TCSIM_CORE_SOURCES})
-target_include_directories(tcsim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_options(tcsim_core PRIVATE ${TCSIM_WARNINGS})
-target_link_libraries(tcsim_core PUBLIC
-  SUNDIALS::ida SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::nvecserial
-  Eigen3::Eigen yaml-cpp fmt::fmt)
-# Eigen's unsupported modules (AutoDiff, Polynomials) trip -Wextra; treat Eigen as a system header.
+# One static library per layer, so the dependency direction is explicit and a layer's tests
+# build without the layers above it.
+function(tcsim_layer name)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${name}/*.cpp)
+  list(FILTER _srcs EXCLUDE REGEX "src/app/main\\.cpp$")
+  if(NOT _srcs)
+    set(_srcs ${CMAKE_CURRENT_SOURCE_DIR}/cmake/empty.cpp)
+  endif()
+  add_library(tcsim_${name} STATIC ${_srcs})
+  target_include_directories(tcsim_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(tcsim_${name} PRIVATE ${TCSIM_WARNINGS})
+  target_link_libraries(tcsim_${name} PUBLIC ${ARGN})
+endfunction()
+
+# Eigen's unsupported modules (AutoDiff, Polynomials) trip -Wextra; include Eigen as a system header.
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-target_include_directories(tcsim_core SYSTEM PUBLIC ${_eigen_inc})
+add_library(tcsim_deps INTERFACE)
+target_include_directories(tcsim_deps SYSTEM INTERFACE ${_eigen_inc})
+target_link_libraries(tcsim_deps INTERFACE
+  SUNDIALS::ida SUNDIALS::sunlinsolklu SUNDIALS::sunmatrixsparse SUNDIALS::nvecserial
+  yaml-cpp fmt::fmt)
+
+tcsim_layer(io tcsim_deps)
+tcsim_layer(engine tcsim_deps)
+tcsim_layer(grid tcsim_engine tcsim_io)
+tcsim_layer(machines tcsim_engine tcsim_io)
+tcsim_layer(control tcsim_engine tcsim_io)
+tcsim_layer(tcsc tcsim_engine tcsim_io tcsim_control)
+tcsim_layer(analysis tcsim_engine tcsim_io)
+tcsim_layer(app tcsim_grid tcsim_machines tcsim_control tcsim_tcsc tcsim_analysis)
+add_library(tcsim_core INTERFACE)
+target_link_libraries(tcsim_core INTERFACE tcsim_app)
 
 add_executable(tcsim src/app/main.cpp)
 target_compile_options(tcsim PRIVATE ${TCSIM_WARNINGS})
 target_link_libraries(tcsim PRIVATE tcsim_core)
+if(CLI11_FOUND)
+  target_link_libraries(tcsim PRIVATE CLI11::CLI11)
+endif()
 set_target_properties(tcsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()

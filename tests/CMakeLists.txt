@@ -9,7 +9,11 @@ foreach(_dir ${_layers})
     if(_srcs)
       add_executable(test_${_layer} ${_srcs})
       target_compile_options(test_${_layer} PRIVATE ${TCSIM_WARNINGS})
-      target_link_libraries(test_${_layer} PRIVATE tcsim_core GTest::gtest_main)
+      if(TARGET tcsim_${_layer})
+        target_link_libraries(test_${_layer} PRIVATE tcsim_${_layer} GTest::gtest_main)
+      else()
+        target_link_libraries(test_${_layer} PRIVATE tcsim_core GTest::gtest_main)
+      endif()
       target_compile_definitions(test_${_layer} PRIVATE
         TCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TCSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
       gtest_discover_tests(test_${_layer} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
