@@ -16,8 +16,11 @@ foreach(_dir ${_layers})
       endif()
       target_compile_definitions(test_${_layer} PRIVATE
         TCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TCSIM_BINARY_DIR="${PROJECT_BINARY_DIR}")
-      gtest_discover_tests(test_${_layer} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                           PROPERTIES ENVIRONMENT "TCSIM_BIN=$<TARGET_FILE:tcsim>" DISCOVERY_TIMEOUT 60)
+      target_compile_definitions(test_${_layer} PRIVATE TCSIM_BIN="${PROJECT_BINARY_DIR}/tcsim")
+      if(_layer STREQUAL "app")
+        add_dependencies(test_app tcsim)  # end-to-end tests run the CLI
+      endif()
+      gtest_discover_tests(test_${_layer} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
     endif()
   endif()
 endforeach()

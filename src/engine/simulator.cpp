@@ -1,0 +1,288 @@
+#include "engine/simulator.hpp"
+
+#include <fmt/format.h>
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace tcsim::engine {
+
+namespace {
+
+std::string flag_name(int flag) {
+  char* s = IDAGetReturnFlagName(flag);
+  std::string r = s ? s : fmt::format("flag {}", flag);
+  free(s);
+  return r;
+}
+
+}  // namespace
+
+struct Simulator::Impl {
+  System& sys;
+  SolverOptions opt;
+  SUNContext ctx = nullptr;
+  void* mem = nullptr;
+  N_Vector y = nullptr, yp = nullptr, abstol = nullptr, id = nullptr;
+  SUNMatrix A = nullptr;
+  SUNLinearSolver LS = nullptr;
+  std::string last_error;  // IDA's own message for the last failure
+  bool initialised = false;
+  RunStats stats;
+
+  Impl(System& s, SolverOptions o) : sys(s), opt(o) {
+    if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
+    const sunindextype n = sys.size();
+    y = N_VNew_Serial(n, ctx);
+    yp = N_VNew_Serial(n, ctx);
+    abstol = N_VNew_Serial(n, ctx);
+    id = N_VNew_Serial(n, ctx);
+    A = SUNSparseMatrix(n, n, sys.nnz(), CSC_MAT, ctx);
+    LS = SUNLinSol_KLU(y, A, ctx);
+    mem = IDACreate(ctx);
+    if (!y || !yp || !A || !LS || !mem) throw std::runtime_error("IDA allocation failed");
+  }
+  ~Impl() {
+    if (mem) IDAFree(&mem);
+    if (LS) SUNLinSolFree(LS);
+    if (A) SUNMatDestroy(A);
+    for (N_Vector v : {y, yp, abstol, id})
+      if (v) N_VDestroy(v);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+
+  static int res_fn(realtype t, N_Vector yy, N_Vector ypv, N_Vector rr, void* ud) {
+    const auto* self = static_cast<Impl*>(ud);
+    self->sys.residual(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), N_VGetArrayPointer(rr));
+    // A non-finite residual is recoverable: IDA cuts the step instead of diverging on NaNs.
+    const double* r = N_VGetArrayPointer(rr);
+    for (int i = 0, n = self->sys.size(); i < n; ++i)
+      if (!std::isfinite(r[i])) return 1;
+    return 0;
+  }
+
+  static int jac_fn(realtype t, realtype cj, N_Vector yy, N_Vector ypv, N_Vector, SUNMatrix J,
+                    void* ud, N_Vector, N_Vector, N_Vector) {
+    const auto* self = static_cast<Impl*>(ud);
+    const System& s = self->sys;
+    sunindextype* colptr = SUNSparseMatrix_IndexPointers(J);
+    sunindextype* rowval = SUNSparseMatrix_IndexValues(J);
+    std::copy(s.col_ptr().begin(), s.col_ptr().end(), colptr);
+    std::copy(s.row_idx().begin(), s.row_idx().end(), rowval);
+    s.jacobian(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), 1.0, cj, SUNSparseMatrix_Data(J));
+    return 0;
+  }
+
+  static int root_fn(realtype t, N_Vector yy, N_Vector ypv, realtype* g, void* ud) {
+    static_cast<Impl*>(ud)->sys.roots(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), g);
+    return 0;
+  }
+
+  static void err_fn(int, const char* module, const char* function, char* msg, void* ud) {
+    static_cast<Impl*>(ud)->last_error = fmt::format("{}/{}: {}", module, function, msg);
+  }
+
+  void load(const std::vector<double>& yv, const std::vector<double>& ypv) {
+    std::copy(yv.begin(), yv.end(), N_VGetArrayPointer(y));
+    std::copy(ypv.begin(), ypv.end(), N_VGetArrayPointer(yp));
+  }
+  void store(std::vector<double>& yv, std::vector<double>& ypv) const {
+    const double* a = N_VGetArrayPointer(y);
+    const double* b = N_VGetArrayPointer(yp);
+    std::copy(a, a + sys.size(), yv.begin());
+    std::copy(b, b + sys.size(), ypv.begin());
+  }
+
+  void check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(fmt::format("{} failed: {} {}", what, flag_name(flag), last_error));
+  }
+
+  void init_ida(double t0) {
+    if (!initialised) {
+      check(IDAInit(mem, res_fn, t0, y, yp), "IDAInit");
+      check(IDASetUserData(mem, this), "IDASetUserData");
+      check(IDASetErrHandlerFn(mem, err_fn, this), "IDASetErrHandlerFn");
+      const auto at = sys.abstol_vector(opt.atol);
+      std::copy(at.begin(), at.end(), N_VGetArrayPointer(abstol));
+      check(IDASVtolerances(mem, opt.rtol, abstol), "IDASVtolerances");
+      const auto idv = sys.id_vector();
+      std::copy(idv.begin(), idv.end(), N_VGetArrayPointer(id));
+      check(IDASetId(mem, id), "IDASetId");
+      check(IDASetLinearSolver(mem, LS, A), "IDASetLinearSolver");
+      check(IDASetJacFn(mem, jac_fn), "IDASetJacFn");
+      if (opt.max_step > 0) check(IDASetMaxStep(mem, opt.max_step), "IDASetMaxStep");
+      if (sys.num_roots() > 0) check(IDARootInit(mem, sys.num_roots(), root_fn), "IDARootInit");
+      initialised = true;
+    } else {
+      check(IDAReInit(mem, t0, y, yp), "IDAReInit");
+      ++stats.reinits;
+    }
+    // Crossing directions depend on the modes (a conducting valve watches for a falling current,
+    // a blocked one for a rising voltage), so they are refreshed at every (re)start.
+    if (sys.num_roots() > 0) {
+      auto dirs = sys.root_directions();
+      check(IDASetRootDirection(mem, dirs.data()), "IDASetRootDirection");
+    }
+  }
+
+  // IDACalcIC from the current (y, yp): algebraic y and differential y' are recomputed.
+  std::string calc_ic(double t, double t_next) {
+    const double dt = std::max(1e-6, std::min(1e-3, t_next - t));
+    const int flag = IDACalcIC(mem, IDA_YA_YDP_INIT, t + dt);
+    if (flag < 0) return fmt::format("{} {}", flag_name(flag), last_error);
+    IDAGetConsistentIC(mem, y, yp);
+    return {};
+  }
+
+  std::string residual_summary(double t) const {
+    auto rep = sys.residual_report(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 5);
+    return rep.str(5);
+  }
+
+  void collect_stats() {
+    long v = 0;
+    IDAGetNumSteps(mem, &v);
+    stats.steps = v;
+    IDAGetNumResEvals(mem, &v);
+    stats.residual_evals = v;
+    IDAGetNumJacEvals(mem, &v);
+    stats.jacobian_evals = v;
+    IDAGetNumNonlinSolvIters(mem, &v);
+    stats.nonlinear_iters = v;
+    IDAGetNumErrTestFails(mem, &v);
+    stats.error_test_fails = v;
+    IDAGetNumNonlinSolvConvFails(mem, &v);
+    stats.nonlinear_conv_fails = v;
+  }
+};
+
+Simulator::Simulator(System& system, SolverOptions options)
+    : impl_(std::make_unique<Impl>(system, options)) {}
+Simulator::~Simulator() = default;
+
+std::string Simulator::make_consistent(double t, std::vector<double>& y, std::vector<double>& yp) {
+  auto& m = *impl_;
+  m.load(y, yp);
+  try {
+    m.init_ida(t);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  std::string err = m.calc_ic(t, t + 1e-3);
+  if (err.empty()) m.store(y, yp);
+  return err;
+}
+
+RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::vector<double>& ypv,
+                         const Observer& obs) {
+  auto& m = *impl_;
+  RunResult res;
+  m.load(yv, ypv);
+  m.init_ida(t0);
+  // Long-run steps (IDA accumulates its counters across IDAReInit, so collect once at the end).
+  const double dt = m.opt.record_dt;
+  const long n_rec = static_cast<long>(std::floor((t_end - t0) / dt + 1e-9));
+  long k_rec = 1;
+  auto record = [&](double t) {
+    if (obs.record) obs.record(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
+  };
+  double t = t0;
+  if (m.sys.settle_modes(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp))) {
+    m.init_ida(t);
+    const std::string err = m.calc_ic(t, t + 1e-3);
+    if (!err.empty()) {
+      res.ok = false;
+      res.message = fmt::format("consistent initialisation at t = {:.6f} s failed: {}", t, err);
+      return res;
+    }
+  }
+  record(t0);
+  double t_event = m.sys.next_event_time(t);
+  std::vector<int> rootsfound(std::max(1, m.sys.num_roots()));
+
+  // After an event changed the equations: re-initialise, make consistent, re-check modes.
+  auto restart = [&](double te) -> bool {
+    double t_next = std::min({t_end, m.sys.next_event_time(te), t0 + (k_rec)*dt});
+    if (t_next <= te) t_next = te + 1e-3;
+    for (int pass = 0; pass < m.opt.max_mode_iterations; ++pass) {
+      m.init_ida(te);
+      const std::string err = m.calc_ic(te, t_next);
+      if (!err.empty()) {
+        res.ok = false;
+        res.message = fmt::format("consistent initialisation after the event at t = {:.6f} s failed: {}\n{}",
+                                  te, err, m.residual_summary(te));
+        return false;
+      }
+      if (!m.sys.settle_modes(te, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp))) return true;
+    }
+    res.ok = false;
+    res.message = fmt::format("modes did not settle after the event at t = {:.6f} s ({} passes)", te,
+                              m.opt.max_mode_iterations);
+    return false;
+  };
+
+  while (t < t_end - 1e-12 * std::max(1.0, std::fabs(t_end))) {
+    const double t_rec = k_rec <= n_rec ? t0 + k_rec * dt : t_end;
+    const double t_stop = std::min(t_event, t_end);
+    IDASetStopTime(m.mem, t_stop);
+    const double tout = std::min(t_rec, t_stop);
+    double tret = t;
+    const int flag = IDASolve(m.mem, tout, &tret, m.y, m.yp, IDA_NORMAL);
+    if (obs.progress) obs.progress(tret);
+    if (flag < 0) {
+      res.ok = false;
+      res.t_reached = tret;
+      res.message = fmt::format("IDA failed at t = {:.6f} s: {}{}\nworst residual equations:\n{}", tret,
+                                flag_name(flag), m.last_error.empty() ? "" : " (" + m.last_error + ")",
+                                m.residual_summary(tret));
+      break;
+    }
+    t = tret;
+    if (flag == IDA_ROOT_RETURN) {
+      IDAGetRootInfo(m.mem, rootsfound.data());
+      record(t);  // the state just before the jump
+      bool changed = false;
+      for (int i = 0; i < m.sys.num_roots(); ++i)
+        if (rootsfound[i] != 0)
+          changed = m.sys.on_root(i, rootsfound[i], t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp)) ||
+                    changed;
+      ++m.stats.root_events;
+      if (changed) {
+        if (!restart(t)) break;
+        record(t);
+      }
+      if (std::fabs(t - t_rec) <= 1e-12 * std::max(1.0, std::fabs(t))) ++k_rec;
+      continue;
+    }
+    const bool at_rec = std::fabs(t - t_rec) <= 1e-10 * std::max(1.0, std::fabs(t));
+    const bool at_event = std::fabs(t - t_event) <= 1e-10 * std::max(1.0, std::fabs(t));
+    if (at_rec) {
+      record(t);
+      ++k_rec;
+    }
+    if (at_event) {
+      t = t_event;  // exactly, so the event instant is not smeared by rounding
+      if (!at_rec) record(t);
+      ++m.stats.time_events;
+      const bool changed = m.sys.on_time_event(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
+      t_event = m.sys.next_event_time(t);
+      if (changed) {
+        if (!restart(t)) break;
+        record(t);
+      }
+    }
+  }
+  if (res.ok) res.t_reached = t;
+  m.collect_stats();
+  res.stats = m.stats;
+  m.store(yv, ypv);
+  return res;
+}
+
+}  // namespace tcsim::engine

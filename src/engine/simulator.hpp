@@ -1,0 +1,72 @@
+// Simulator: SUNDIALS IDA with the KLU sparse direct solver and the system's exact Jacobian.
+// Timed events are hit exactly (IDASetStopTime), state events by IDA's root finder with a
+// crossing direction; after any change of equations: IDAReInit + IDACalcIC, then the modes are
+// re-checked against the new consistent point (bounded loop), as Dynawo and GridKit do.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/system.hpp"
+
+namespace tcsim::engine {
+
+struct SolverOptions {
+  double rtol = 1e-6;
+  double atol = 1e-8;
+  double max_step = 0.0;       // 0 = IDA's choice
+  double record_dt = 0.01;     // observer is called on k * record_dt and at event instants
+  int max_mode_iterations = 20;  // re-initialisation passes after one event before giving up
+};
+
+struct RunStats {
+  long steps = 0;
+  long residual_evals = 0;
+  long jacobian_evals = 0;
+  long nonlinear_iters = 0;
+  long error_test_fails = 0;
+  long nonlinear_conv_fails = 0;
+  long time_events = 0;
+  long root_events = 0;
+  long reinits = 0;
+};
+
+struct RunResult {
+  bool ok = true;
+  double t_reached = 0;
+  std::string message;  // on failure: time, IDA flag and the worst residual equations by name
+  RunStats stats;
+};
+
+struct Observer {
+  // Called at record instants (and twice at event instants: before and after the jump).
+  std::function<void(double t, const double* y, const double* yp)> record;
+  // Called now and then with the current time, for progress display.
+  std::function<void(double t)> progress;
+};
+
+class Simulator {
+ public:
+  Simulator(System& system, SolverOptions options);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  // Integrates from t0 to t_end starting at a consistent (y, yp); y, yp hold the final state.
+  // Never throws for solver trouble: the result says what happened and when, and everything
+  // recorded until then has already gone to the observer.
+  RunResult run(double t0, double t_end, std::vector<double>& y, std::vector<double>& yp,
+                const Observer& observer);
+
+  // Makes (y, yp) consistent at t (algebraic variables and derivatives), as after an event.
+  // Returns an empty string on success or the reason it failed.
+  std::string make_consistent(double t, std::vector<double>& y, std::vector<double>& yp);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tcsim::engine
