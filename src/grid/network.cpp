@@ -1,0 +1,187 @@
+#include "grid/network.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace tcsim::grid {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// "file:line:col: path: " prefix from a spec location (empty when the spec was built in code).
+std::string where_prefix(const io::SourceLoc& w) {
+  std::string s;
+  if (!w.file.empty()) {
+    s += w.file;
+    if (w.line > 0) s += fmt::format(":{}:{}", w.line, w.col);
+    s += ": ";
+  }
+  if (!w.path.empty()) s += w.path + ": ";
+  return s;
+}
+
+[[noreturn]] void fail(const io::SourceLoc& w, const std::string& what) {
+  throw NetworkError(where_prefix(w) + what);
+}
+
+bool finite(double x) { return std::isfinite(x); }
+
+}  // namespace
+
+int Network::bus(const std::string& id) const {
+  auto it = bus_index.find(id);
+  if (it == bus_index.end()) throw NetworkError(fmt::format("unknown bus '{}'", id));
+  return it->second;
+}
+
+int Network::branch(const std::string& id) const {
+  auto it = branch_index.find(id);
+  if (it == branch_index.end()) throw NetworkError(fmt::format("unknown branch '{}'", id));
+  return it->second;
+}
+
+int Network::slack_generator() const {
+  for (std::size_t g = 0; g < generators.size(); ++g)
+    if (generators[g].slack) return static_cast<int>(g);
+  throw NetworkError("no slack generator");
+}
+
+void update_primitives(Branch& br) {
+  const cplx y = br.y_series;
+  if (br.kind == Branch::Kind::Line) {
+    const cplx half_charging{0.0, br.b_shunt / 2};
+    br.y_ff = y + half_charging;
+    br.y_tt = y + half_charging;
+    br.y_ft = -y;
+    br.y_tf = -y;
+  } else {
+    const cplx a = std::polar(br.tap, br.phase_rad);
+    br.y_ff = y / (br.tap * br.tap);
+    br.y_ft = -y / std::conj(a);
+    br.y_tf = -y / a;
+    br.y_tt = y;
+  }
+}
+
+SparseYbus Network::ybus() const {
+  const int n = static_cast<int>(buses.size());
+  std::vector<Eigen::Triplet<cplx>> t;
+  t.reserve(n + 4 * branches.size() + shunts.size());
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, cplx{});  // keep every diagonal in the pattern
+  for (const auto& br : branches) {
+    if (!br.in_service) continue;
+    t.emplace_back(br.from, br.from, br.y_ff);
+    t.emplace_back(br.from, br.to, br.y_ft);
+    t.emplace_back(br.to, br.from, br.y_tf);
+    t.emplace_back(br.to, br.to, br.y_tt);
+  }
+  for (const auto& sh : shunts) t.emplace_back(sh.bus, sh.bus, sh.y);
+  SparseYbus y(n, n);
+  y.setFromTriplets(t.begin(), t.end());  // duplicates are summed
+  y.makeCompressed();
+  return y;
+}
+
+Network build_network(const io::CaseSpec& spec) {
+  Network net;
+  net.s_base_mva = spec.base.s_mva;
+  net.f_hz = spec.base.f_hz;
+  if (!(net.s_base_mva > 0) || !finite(net.s_base_mva))
+    throw NetworkError(fmt::format("base.s_mva must be positive, got {}", net.s_base_mva));
+  const double s_base = net.s_base_mva;
+
+  if (spec.buses.empty()) throw NetworkError("the network has no buses");
+  for (const auto& b : spec.buses) {
+    if (!net.bus_index.emplace(b.id, static_cast<int>(net.buses.size())).second)
+      fail(b.where, fmt::format("duplicate bus id '{}'", b.id));
+    net.buses.push_back({b.id, b.v_kv, b.v_pu, b.angle_deg * kDegToRad});
+  }
+  auto bus_of = [&](const std::string& id, const io::SourceLoc& w) {
+    auto it = net.bus_index.find(id);
+    if (it == net.bus_index.end()) fail(w, fmt::format("unknown bus '{}'", id));
+    return it->second;
+  };
+  auto add_branch = [&](Branch br, const io::SourceLoc& w) {
+    if (br.from == br.to) fail(w, fmt::format("branch '{}' connects bus to itself", br.id));
+    if (!net.branch_index.emplace(br.id, static_cast<int>(net.branches.size())).second)
+      fail(w, fmt::format("duplicate branch id '{}'", br.id));
+    update_primitives(br);
+    net.branches.push_back(std::move(br));
+  };
+
+  for (const auto& l : spec.lines) {
+    const cplx z{l.r_total(), l.x_total()};
+    if (std::abs(z) == 0.0 || !finite(z.real()) || !finite(z.imag()))
+      fail(l.where, fmt::format("line '{}' has zero or non-finite series impedance", l.id));
+    if (l.circuits < 1) fail(l.where, fmt::format("line '{}' needs at least one circuit", l.id));
+    Branch br;
+    br.id = l.id;
+    br.kind = Branch::Kind::Line;
+    br.from = bus_of(l.from, l.where);
+    br.to = bus_of(l.to, l.where);
+    br.circuits = l.circuits;
+    // n identical circuits in parallel: admittances add.
+    br.y_series = static_cast<double>(l.circuits) / z;
+    br.b_shunt = static_cast<double>(l.circuits) * l.b_total();
+    br.in_service = l.in_service;
+    add_branch(std::move(br), l.where);
+  }
+  for (const auto& tr : spec.transformers) {
+    if (!(tr.s_mva > 0)) fail(tr.where, fmt::format("transformer '{}' needs s_mva > 0", tr.id));
+    // Impedance from the transformer's own base to the system base (same voltage base):
+    // z_sys = z_own * S_sys / S_own.
+    const cplx z = cplx{tr.r_pu, tr.x_pu} * (s_base / tr.s_mva);
+    if (std::abs(z) == 0.0 || !finite(z.real()) || !finite(z.imag()))
+      fail(tr.where, fmt::format("transformer '{}' has zero or non-finite impedance", tr.id));
+    if (!(tr.tap_pu > 0)) fail(tr.where, fmt::format("transformer '{}' needs tap_pu > 0", tr.id));
+    Branch br;
+    br.id = tr.id;
+    br.kind = Branch::Kind::Transformer;
+    br.from = bus_of(tr.from, tr.where);
+    br.to = bus_of(tr.to, tr.where);
+    br.y_series = 1.0 / z;
+    br.tap = tr.tap_pu;
+    br.phase_rad = tr.phase_deg * kDegToRad;
+    br.in_service = tr.in_service;
+    add_branch(std::move(br), tr.where);
+  }
+  for (const auto& s : spec.shunts) {
+    // y = g + jb absorbs |V|²(g - jb): at 1 pu it consumes p_mw and injects q_mvar (capacitive).
+    net.shunts.push_back({s.id, bus_of(s.bus, s.where), cplx{s.p_mw, s.q_mvar} / s_base});
+  }
+  for (const auto& l : spec.loads) {
+    net.loads.push_back(
+        {l.id, bus_of(l.bus, l.where), cplx{l.p_mw, l.q_mvar} / s_base, l.p_model, l.q_model,
+         l.v_threshold_pu});
+  }
+  int slacks = 0;
+  for (const auto& g : spec.generators) {
+    if (!net.generator_index.emplace(g.id, static_cast<int>(net.generators.size())).second)
+      fail(g.where, fmt::format("duplicate generator id '{}'", g.id));
+    if (g.q_min_mvar > g.q_max_mvar)
+      fail(g.where, fmt::format("generator '{}': q_min_mvar {} > q_max_mvar {}", g.id,
+                                g.q_min_mvar, g.q_max_mvar));
+    slacks += g.slack ? 1 : 0;
+    net.generators.push_back({g.id, bus_of(g.bus, g.where), g.p_mw / s_base, g.v_pu, g.slack,
+                              g.angle_deg * kDegToRad, g.q_min_mvar / s_base,
+                              g.q_max_mvar / s_base});
+  }
+  if (slacks != 1)
+    throw NetworkError(fmt::format(
+        "exactly one generator must have slack: true (found {})", slacks));
+  // Generators sharing a bus must agree on its voltage set-point: the bus has one voltage.
+  for (std::size_t a = 0; a < net.generators.size(); ++a)
+    for (std::size_t b = a + 1; b < net.generators.size(); ++b) {
+      const auto& ga = net.generators[a];
+      const auto& gb = net.generators[b];
+      if (ga.bus == gb.bus && std::abs(ga.v_set_pu - gb.v_set_pu) > 1e-12)
+        fail(spec.generators[b].where,
+             fmt::format("generators '{}' and '{}' share bus '{}' but set v_pu {} and {}", ga.id,
+                         gb.id, net.buses[ga.bus].id, ga.v_set_pu, gb.v_set_pu));
+    }
+  return net;
+}
+
+}  // namespace tcsim::grid

@@ -1,0 +1,51 @@
+#include "grid/phasor_branch.hpp"
+
+#include "grid/phasor_bus.hpp"
+
+namespace tcsim::grid {
+
+PhasorBranch::PhasorBranch(const Branch& br, std::string from_id, std::string to_id, double s_base_mva)
+    : Block(br.id), branch_(br), from_id_(std::move(from_id)), to_id_(std::move(to_id)),
+      s_base_mva_(s_base_mva), closed_(br.in_service) {}
+
+void PhasorBranch::connect(const engine::Layout& l) {
+  var_[0] = l.require(bus_vr(from_id_), name());
+  var_[1] = l.require(bus_vi(from_id_), name());
+  var_[2] = l.require(bus_vr(to_id_), name());
+  var_[3] = l.require(bus_vi(to_id_), name());
+  eq_ = var_;
+}
+
+double PhasorBranch::next_event_time(double t) const {
+  double next = engine::kNever;
+  for (const auto& s : switching_)
+    if (s.t > t && s.t < next) next = s.t;
+  return next;
+}
+
+bool PhasorBranch::on_time_event(double t, double*, double*) {
+  const bool before = closed_;
+  for (const auto& s : switching_)
+    if (s.t == t) closed_ = s.closed;
+  return closed_ != before;
+}
+
+void PhasorBranch::signal_names(std::vector<std::string>& names) const {
+  for (const char* q : {".p_mw", ".q_mvar", ".p_to_mw", ".q_to_mvar", ".i_pu"}) names.push_back(name() + q);
+}
+
+void PhasorBranch::signals(double t, const double* y, const double* yp, double* out) const {
+  std::array<double, 4> x, f{};
+  for (int j = 0; j < 4; ++j) x[j] = y[var_[j]];
+  eval(t, x.data(), yp, f.data());
+  // S = V conj(I), with I drawn from the bus into the branch: power flowing into the branch.
+  const std::complex<double> vf(x[0], x[1]), vt(x[2], x[3]), i_f(f[0], f[1]), i_t(f[2], f[3]);
+  const auto sf = vf * std::conj(i_f) * s_base_mva_, st = vt * std::conj(i_t) * s_base_mva_;
+  out[0] = sf.real();
+  out[1] = sf.imag();
+  out[2] = st.real();
+  out[3] = st.imag();
+  out[4] = std::abs(i_f);
+}
+
+}  // namespace tcsim::grid

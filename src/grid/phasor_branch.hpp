@@ -1,0 +1,56 @@
+// Phasor-network branch (pi line or transformer) from its primitive admittances
+// (grid::Branch): I_from = y_ff V_from + y_ft V_to, I_to = y_tf V_from + y_tt V_to, both flowing
+// into the branch, i.e. drawn from their buses. A breaker opens or closes both ends together at a
+// commanded instant (timed events; trip and reclose).
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "engine/block.hpp"
+#include "grid/network.hpp"
+
+namespace tcsim::grid {
+
+class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
+ public:
+  PhasorBranch(const Branch& br, std::string from_id, std::string to_id, double s_base_mva);
+  std::string kind() const override { return branch_.kind == Branch::Kind::Line ? "line" : "xfmr"; }
+  void declare(engine::Layout&) override {}
+  void connect(const engine::Layout& l) override;
+  void initialise(double*, double*) override {}
+
+  // Breaker commands: closed = false opens the branch at t.
+  void add_switching(double t, bool closed) { switching_.push_back({t, closed}); }
+  double next_event_time(double t) const override;
+  bool on_time_event(double t, double* y, double* yp) override;
+  bool closed() const { return closed_; }
+
+  template <class S>
+  void eval(double, const S* x, const S*, S* f) const {
+    if (!closed_) return;
+    // Complex products written out in real arithmetic (AD scalars do not mix with std::complex).
+    const S &vfr = x[0], &vfi = x[1], &vtr = x[2], &vti = x[3];
+    const auto& b = branch_;
+    f[0] = b.y_ff.real() * vfr - b.y_ff.imag() * vfi + b.y_ft.real() * vtr - b.y_ft.imag() * vti;
+    f[1] = b.y_ff.real() * vfi + b.y_ff.imag() * vfr + b.y_ft.real() * vti + b.y_ft.imag() * vtr;
+    f[2] = b.y_tf.real() * vfr - b.y_tf.imag() * vfi + b.y_tt.real() * vtr - b.y_tt.imag() * vti;
+    f[3] = b.y_tf.real() * vfi + b.y_tf.imag() * vfr + b.y_tt.real() * vti + b.y_tt.imag() * vtr;
+  }
+
+  void signal_names(std::vector<std::string>& names) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override;
+
+ private:
+  struct Switching {
+    double t;
+    bool closed;
+  };
+  Branch branch_;
+  std::string from_id_, to_id_;
+  double s_base_mva_;
+  bool closed_;
+  std::vector<Switching> switching_;
+};
+
+}  // namespace tcsim::grid
