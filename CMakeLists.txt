@@ -20,7 +20,9 @@ find_package(CLI11 QUIET)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)
 
-set(TCSIM_WARNINGS -Wall -Wextra -Wpedantic)
+# Designated initialisers ({.min = 0, .doc = ...}) leave the other fields at their defaults on
+# purpose; GCC 12 warns about that under -Wextra.
+set(TCSIM_WARNINGS -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 # One static library per layer, so the dependency direction is explicit and a layer's tests
 # build without the layers above it.
