@@ -50,7 +50,7 @@ struct LineSpec {
     v.text("id", id, {.doc = "line name (unique among branches)"});
     v.ref("from", from, {.kind = RefKind::Bus, .doc = "from bus"});
     v.ref("to", to, {.kind = RefKind::Bus, .doc = "to bus"});
-    v.optional("length_km", length_km, "length; with it the *_per_km keys apply");
+    v.optional("length_km", length_km, Num{.min = 0, .min_open = true, .doc = "length; with it the *_per_km keys apply"});
     v.num("r_pu", r_pu, {.def = 0.0, .min = 0, .doc = "series resistance per circuit, system base"});
     v.num("x_pu", x_pu, {.def = 0.0, .doc = "series reactance per circuit, system base"});
     v.num("b_pu", b_pu, {.def = 0.0, .min = 0, .doc = "total shunt susceptance per circuit"});
@@ -160,7 +160,7 @@ struct SimulationSpec {
   double max_step = 0.0;  // s, 0 = solver's choice
   long seed = 1;
   template <class V> void fields(V& v) {
-    v.num("t_end", t_end, {.def = 10.0, .min = 0, .min_open = true, .max = 1e6, .doc = "end time, s"});
+    v.num("t_end", t_end, {.def = 10.0, .min = 0, .max = 1e6, .min_open = true, .doc = "end time, s"});
     v.text("formulation", formulation, {.def = std::string("phasor"), .choices = {"phasor", "emt"}, .doc = "network formulation"});
     v.num("rtol", rtol, {.def = 1e-6, .min = 1e-12, .max = 1e-1, .doc = "IDA relative tolerance"});
     v.num("atol", atol, {.def = 1e-8, .min = 1e-14, .max = 1e-1, .doc = "IDA absolute tolerance"});
@@ -191,7 +191,8 @@ struct CaseSpec {
   SimulationSpec simulation;
   RecordSpec record;
 
-  std::string source_file;  // the top-level file
+  std::string source_file;    // the top-level file
+  std::string resolved_yaml;  // the merged, validated case with every default explicit
   template <class V> void fields(V& v) {
     v.text("name", name, {.def = std::string(""), .doc = "case name"});
     v.text("description", description, {.def = std::string(""), .doc = "free text"});
