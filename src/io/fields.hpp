@@ -74,6 +74,8 @@ struct Sub {
 //   void textlist(const char* key, std::vector<std::string>& x, const char* doc);
 //   template <class T> void sub(const char* key, T& x, Sub);            // nested map, T::fields
 //   template <class T> void optional(const char* key, std::optional<T>& x, const char* doc);
+//                      // T = double, long, std::string or a struct with fields()
+//   void optional(const char* key, std::optional<double>& x, Num);   // with a range
 //   template <class T> void list(const char* key, std::vector<T>& x, const char* doc);
 //                      // list of maps; elements with an `id` merge by id under `extends:`
 //   void loc(SourceLoc& where);   // records the location of the enclosing map

@@ -1,0 +1,36 @@
+#include "io/fields.hpp"
+
+#include <fmt/format.h>
+
+#include "io/input_error.hpp"
+
+namespace tcsim::io {
+
+std::string SourceLoc::str() const {
+  return fmt::format("{}:{}:{}: {}", file.empty() ? "<input>" : file, line, col,
+                     path.empty() ? "(document)" : path);
+}
+
+static std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& l : lines) {
+    if (!out.empty()) out += '\n';
+    out += l;
+  }
+  return out;
+}
+
+InputError::InputError(std::vector<std::string> messages)
+    : std::runtime_error(join_lines(messages)), messages_(std::move(messages)) {}
+
+void Diagnostics::error(const SourceLoc& where, const std::string& what) {
+  if (full()) return;
+  messages_.push_back(where.str() + ": " + what);
+  if (full()) messages_.push_back(where.file + ": too many errors, stopping here");
+}
+
+void Diagnostics::throw_if_any() const {
+  if (!messages_.empty()) throw InputError(messages_);
+}
+
+}  // namespace tcsim::io
