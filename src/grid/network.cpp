@@ -1,9 +1,9 @@
 #include "grid/network.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numbers>
-
-#include <fmt/format.h>
 
 namespace tcsim::grid {
 namespace {
@@ -26,7 +26,9 @@ std::string where_prefix(const io::SourceLoc& w) {
   throw NetworkError(where_prefix(w) + what);
 }
 
-bool finite(double x) { return std::isfinite(x); }
+bool finite(double x) {
+  return std::isfinite(x);
+}
 
 }  // namespace
 
@@ -152,25 +154,24 @@ Network build_network(const io::CaseSpec& spec) {
     net.shunts.push_back({s.id, bus_of(s.bus, s.where), cplx{s.p_mw, s.q_mvar} / s_base});
   }
   for (const auto& l : spec.loads) {
-    net.loads.push_back(
-        {l.id, bus_of(l.bus, l.where), cplx{l.p_mw, l.q_mvar} / s_base, l.p_model, l.q_model,
-         l.v_threshold_pu});
+    net.loads.push_back({l.id, bus_of(l.bus, l.where), cplx{l.p_mw, l.q_mvar} / s_base, l.p_model,
+                         l.q_model, l.v_threshold_pu});
   }
   int slacks = 0;
   for (const auto& g : spec.generators) {
     if (!net.generator_index.emplace(g.id, static_cast<int>(net.generators.size())).second)
       fail(g.where, fmt::format("duplicate generator id '{}'", g.id));
     if (g.q_min_mvar > g.q_max_mvar)
-      fail(g.where, fmt::format("generator '{}': q_min_mvar {} > q_max_mvar {}", g.id,
-                                g.q_min_mvar, g.q_max_mvar));
+      fail(g.where, fmt::format("generator '{}': q_min_mvar {} > q_max_mvar {}", g.id, g.q_min_mvar,
+                                g.q_max_mvar));
     slacks += g.slack ? 1 : 0;
     net.generators.push_back({g.id, bus_of(g.bus, g.where), g.p_mw / s_base, g.v_pu, g.slack,
                               g.angle_deg * kDegToRad, g.q_min_mvar / s_base,
                               g.q_max_mvar / s_base});
   }
   if (slacks != 1)
-    throw NetworkError(fmt::format(
-        "exactly one generator must have slack: true (found {})", slacks));
+    throw NetworkError(
+        fmt::format("exactly one generator must have slack: true (found {})", slacks));
   // Generators sharing a bus must agree on its voltage set-point: the bus has one voltage.
   for (std::size_t a = 0; a < net.generators.size(); ++a)
     for (std::size_t b = a + 1; b < net.generators.size(); ++b) {

@@ -4,13 +4,12 @@
 // flow and the phasor dynamic network model both read this structure.
 #pragma once
 
+#include <Eigen/SparseCore>
 #include <complex>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/SparseCore>
 
 #include "io/case_spec.hpp"
 
@@ -28,8 +27,8 @@ class NetworkError : public std::runtime_error {
 
 struct Bus {
   std::string id;
-  double v_base_kv = 0;      // nominal line-line voltage
-  double v_start_pu = 1.0;   // power-flow start values (ignored under flat start)
+  double v_base_kv = 0;     // nominal line-line voltage
+  double v_start_pu = 1.0;  // power-flow start values (ignored under flat start)
   double angle_start_rad = 0.0;
 };
 
@@ -47,11 +46,11 @@ struct Branch {
   enum class Kind { Line, Transformer };
   std::string id;
   Kind kind = Kind::Line;
-  int from = -1, to = -1;     // bus indices
-  cplx y_series{};            // all circuits together
-  double b_shunt = 0;         // total line charging, all circuits (0 for transformers)
-  double tap = 1.0;           // off-nominal ratio t (1 for lines)
-  double phase_rad = 0.0;     // phase shift φ of the from side (0 for lines)
+  int from = -1, to = -1;  // bus indices
+  cplx y_series{};         // all circuits together
+  double b_shunt = 0;      // total line charging, all circuits (0 for transformers)
+  double tap = 1.0;        // off-nominal ratio t (1 for lines)
+  double phase_rad = 0.0;  // phase shift φ of the from side (0 for lines)
   long circuits = 1;
   bool in_service = true;
   cplx y_ff{}, y_ft{}, y_tf{}, y_tt{};
@@ -77,10 +76,10 @@ struct Load {
 struct Generator {
   std::string id;
   int bus = -1;
-  double p_pu = 0;             // scheduled (not used at the slack generator)
+  double p_pu = 0;  // scheduled (not used at the slack generator)
   double v_set_pu = 1.0;
   bool slack = false;
-  double angle_rad = 0.0;      // slack angle
+  double angle_rad = 0.0;  // slack angle
   double q_min_pu = -1e7, q_max_pu = 1e7;
 };
 

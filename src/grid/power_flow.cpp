@@ -1,13 +1,13 @@
 #include "grid/power_flow.hpp"
 
+#include <fmt/format.h>
+
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <queue>
-
-#include <Eigen/SparseLU>
-#include <fmt/format.h>
 
 #include "io/timeseries.hpp"
 
@@ -29,8 +29,8 @@ struct BusSchedule {
   BusType type = BusType::PQ;
   BusType original = BusType::PQ;
   Limit at_limit = Limit::None;
-  double p_gen = 0;     // scheduled generation (non-slack generators), pu
-  double q_gen = 0;     // fixed generation at a PQ bus (0, or the summed limit when limited)
+  double p_gen = 0;  // scheduled generation (non-slack generators), pu
+  double q_gen = 0;  // fixed generation at a PQ bus (0, or the summed limit when limited)
   double p_load = 0, q_load = 0;
   double v_set = 1.0;
   double q_min = 0, q_max = 0;  // summed generator limits
@@ -174,16 +174,15 @@ Eigen::SparseMatrix<double> jacobian(const SparseYbus& y, const Eigen::VectorXcd
 }
 
 std::string bus_mismatch_text(const Network& net, const SparseYbus& y, const Eigen::VectorXcd& v,
-                              const Eigen::VectorXcd& s_spec,
-                              const std::vector<BusSchedule>& sched, int bus) {
+                              const Eigen::VectorXcd& s_spec, const std::vector<BusSchedule>& sched,
+                              int bus) {
   if (bus < 0) return "no bus";
   const cplx s_calc = v[bus] * std::conj((y * v)[bus]);
   const double dp = (s_calc.real() - s_spec[bus].real()) * net.s_base_mva;
   std::string s = fmt::format("bus '{}' ({}): dP = {:.6g} MW", net.buses[bus].id,
                               to_string(sched[bus].type), dp);
   if (sched[bus].type == BusType::PQ)
-    s += fmt::format(", dQ = {:.6g} Mvar",
-                     (s_calc.imag() - s_spec[bus].imag()) * net.s_base_mva);
+    s += fmt::format(", dQ = {:.6g} Mvar", (s_calc.imag() - s_spec[bus].imag()) * net.s_base_mva);
   s += fmt::format(", |V| = {:.4f} pu", std::abs(v[bus]));
   return s;
 }
@@ -209,9 +208,9 @@ int newton(const Network& net, const SparseYbus& y, const std::vector<BusSchedul
     const int total = iterations_before + it;
     if (m.norm < opt.tolerance_pu) return it;
     if (!std::isfinite(m.norm) || m.norm > kDivergedPu)
-      throw PowerFlowError(fmt::format(
-          "power flow diverged at iteration {} (max mismatch {:.3g} pu); worst {}", total, m.norm,
-          bus_mismatch_text(net, y, v, s_spec, sched, m.worst_bus)));
+      throw PowerFlowError(
+          fmt::format("power flow diverged at iteration {} (max mismatch {:.3g} pu); worst {}",
+                      total, m.norm, bus_mismatch_text(net, y, v, s_spec, sched, m.worst_bus)));
     if (it >= opt.max_iterations)
       throw PowerFlowError(fmt::format(
           "power flow did not converge in {} iterations (max mismatch {:.3g} pu > tolerance "
@@ -227,8 +226,7 @@ int newton(const Network& net, const SparseYbus& y, const std::vector<BusSchedul
           lu.lastErrorMessage(), bus_mismatch_text(net, y, v, s_spec, sched, m.worst_bus)));
     const Eigen::VectorXd dx = lu.solve(m.f);
     for (int r = 0; r < npvpq; ++r) va[ix.pvpq[r]] -= dx[r];
-    for (std::size_t r = 0; r < ix.pq.size(); ++r)
-      vm[ix.pq[r]] -= dx[npvpq + static_cast<int>(r)];
+    for (std::size_t r = 0; r < ix.pq.size(); ++r) vm[ix.pq[r]] -= dx[npvpq + static_cast<int>(r)];
   }
 }
 
@@ -287,9 +285,12 @@ std::vector<double> share_q(const Network& net, const std::vector<int>& gens, do
 
 const char* to_string(BusType t) {
   switch (t) {
-    case BusType::PQ: return "PQ";
-    case BusType::PV: return "PV";
-    case BusType::Slack: return "slack";
+    case BusType::PQ:
+      return "PQ";
+    case BusType::PV:
+      return "PV";
+    case BusType::Slack:
+      return "slack";
   }
   return "?";
 }
@@ -420,8 +421,8 @@ void write_buses_csv(const PowerFlowResult& r, const std::string& path) {
 void write_branches_csv(const PowerFlowResult& r, const std::string& path) {
   std::string s = "id,from,to,p_from_mw,q_from_mvar,p_to_mw,q_to_mvar\n";
   for (const auto& b : r.branches)
-    s += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g}\n", b.id, b.from, b.to,
-                     b.p_from_mw, b.q_from_mvar, b.p_to_mw, b.q_to_mvar);
+    s += fmt::format("{},{},{},{:.10g},{:.10g},{:.10g},{:.10g}\n", b.id, b.from, b.to, b.p_from_mw,
+                     b.q_from_mvar, b.p_to_mw, b.q_to_mvar);
   io::write_file_atomic(path, s);
 }
 
@@ -435,9 +436,8 @@ void write_power_flow_csv(const PowerFlowResult& r, const std::string& out_dir) 
 std::string format_power_flow(const PowerFlowResult& r) {
   std::string s = fmt::format("Power flow converged in {} iterations (max mismatch {:.2e} pu)\n",
                               r.iterations, r.max_mismatch_pu);
-  s += fmt::format("{:>8} {:>5} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "bus", "type",
-                   "V_pu", "angle_deg", "Pgen_MW", "Qgen_Mvar", "Pload_MW", "Qload_Mvar",
-                   "Qsh_Mvar");
+  s += fmt::format("{:>8} {:>5} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n", "bus", "type", "V_pu",
+                   "angle_deg", "Pgen_MW", "Qgen_Mvar", "Pload_MW", "Qload_Mvar", "Qsh_Mvar");
   double pg = 0, qg = 0, pl = 0, ql = 0, qsh = 0;
   for (const auto& b : r.buses) {
     s += fmt::format("{:>8} {:>5} {:8.4f} {:9.3f} {:9.2f} {:9.2f} {:9.2f} {:9.2f} {:9.2f}\n", b.id,

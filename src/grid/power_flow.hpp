@@ -8,11 +8,10 @@
 // at that limit, and returns to PV when its voltage moves back to the set-point's side.
 #pragma once
 
+#include <Eigen/Core>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "grid/network.hpp"
 
@@ -40,8 +39,8 @@ struct BusResult {
   std::string id;
   BusType type = BusType::PQ;  // final type (a PV bus at its Q limit reports PQ)
   double v_pu = 0, angle_deg = 0;
-  double p_gen_mw = 0, q_gen_mvar = 0;    // sum of the bus's generators
-  double p_load_mw = 0, q_load_mvar = 0;  // constant-power loads only
+  double p_gen_mw = 0, q_gen_mvar = 0;      // sum of the bus's generators
+  double p_load_mw = 0, q_load_mvar = 0;    // constant-power loads only
   double p_shunt_mw = 0, q_shunt_mvar = 0;  // shunt: p absorbed, q injected (capacitive > 0)
 };
 

@@ -14,8 +14,8 @@ inline io::BusSpec bus(std::string id, double v_kv = 230) {
   return b;
 }
 
-inline io::LineSpec line(std::string id, std::string from, std::string to, double r_pu,
-                         double x_pu, double b_pu = 0, long circuits = 1) {
+inline io::LineSpec line(std::string id, std::string from, std::string to, double r_pu, double x_pu,
+                         double b_pu = 0, long circuits = 1) {
   io::LineSpec l;
   l.id = std::move(id), l.from = std::move(from), l.to = std::move(to);
   l.r_pu = r_pu, l.x_pu = x_pu, l.b_pu = b_pu, l.circuits = circuits;

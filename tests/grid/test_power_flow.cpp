@@ -71,7 +71,7 @@ TEST(Network, YbusByHand) {
   Network net = build_network(c);
   const int a = net.bus("a"), b = net.bus("b"), g = net.bus("g");
 
-  const cplx y_line = 2.0 / cplx{0.01, 0.1};       // two circuits in parallel
+  const cplx y_line = 2.0 / cplx{0.01, 0.1};            // two circuits in parallel
   const cplx y_tr = 1.0 / cplx{0.0, 0.15 * 100 / 900};  // own base 900 MVA -> 100 MVA
   SparseYbus y = net.ybus();
   auto near = [](cplx u, cplx w) { return std::abs(u - w) < 1e-12 * (1 + std::abs(w)); };
@@ -255,6 +255,30 @@ TEST(PowerFlow, GeneratorsOnOneBusShareQByRange) {
   EXPECT_NEAR(res.generators[1].p_mw, 50, 1e-9);
   EXPECT_NEAR(res.generators[2].p_mw, 30, 1e-9);
   EXPECT_NEAR(res.buses[1].p_gen_mw, 80, 1e-7);
+}
+
+TEST(PowerFlow, SlackBusSharedWithScheduledGenerator) {
+  // A second machine on the slack bus keeps its schedule; the slack machine takes the rest.
+  io::CaseSpec c = pv_bus_case(-1e9, 1e9);
+  c.generators.push_back(generator("G1b", "1", 10, 1.0));
+  const PowerFlowResult res = solve_power_flow(build_network(c));
+  EXPECT_NEAR(res.generators[2].p_mw, 10, 1e-12);
+  EXPECT_NEAR(res.generators[0].p_mw + 10, res.buses[0].p_gen_mw, 1e-9);
+  EXPECT_NEAR(res.generators[0].q_mvar + res.generators[2].q_mvar, res.buses[0].q_gen_mvar, 1e-9);
+}
+
+TEST(PowerFlow, StartsFromCaseValues) {
+  // Start values on the buses are honoured: starting at the solution needs no iteration.
+  io::CaseSpec c = meshed_five_bus();
+  const PowerFlowResult first = solve_power_flow(build_network(c), {.flat_start = true});
+  EXPECT_GE(first.iterations, 3);
+  for (std::size_t i = 0; i < c.buses.size(); ++i) {
+    c.buses[i].v_pu = first.buses[i].v_pu;
+    c.buses[i].angle_deg = first.buses[i].angle_deg;
+  }
+  const PowerFlowResult again = solve_power_flow(build_network(c));
+  EXPECT_LE(again.iterations, 1);
+  EXPECT_NEAR(again.buses[3].angle_deg, first.buses[3].angle_deg, 1e-9);
 }
 
 TEST(PowerFlow, NonConvergenceNamesIterationsAndWorstBus) {
