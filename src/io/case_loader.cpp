@@ -7,7 +7,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <set>
+#include <unordered_set>
 
 #include "io/suggest.hpp"
 #include "io/yaml_reader.hpp"
@@ -46,9 +46,9 @@ std::optional<std::string> read_limited(const std::string& path, const SourceLoc
     diag.error(at, fmt::format("cannot read '{}'", path));
     return std::nullopt;
   }
-  std::string s(kMaxFileBytes + 1, '\0');
-  f.read(s.data(), std::streamsize(s.size()));
-  s.resize(std::size_t(f.gcount()));
+  std::string s;
+  char buf[1 << 16];
+  while (s.size() <= kMaxFileBytes && f.read(buf, sizeof buf).gcount() > 0) s.append(buf, std::size_t(f.gcount()));
   if (s.size() > kMaxFileBytes) {
     diag.error(file_loc(path), fmt::format("file is larger than {} MiB", kMaxFileBytes >> 20));
     return std::nullopt;
@@ -198,6 +198,7 @@ void check_ids_and_refs(const ReadContext& ctx, Diagnostics& diag) {
   // Ids are unique per list, except that lines and transformers share the branch namespace.
   std::map<std::string, std::map<std::string, const ReadContext::IdDef*>> spaces;
   std::map<RefKind, std::vector<std::string>> targets;
+  std::map<RefKind, std::unordered_set<std::string>> target_set;
   for (const auto& d : ctx.ids) {
     auto kind = kind_of_list(d.list_path);
     const std::string space = kind == RefKind::Branch ? "branch" : d.list_path;
@@ -209,12 +210,14 @@ void check_ids_and_refs(const ReadContext& ctx, Diagnostics& diag) {
                                       first.col, it->second->list_path));
       continue;
     }
-    if (kind) targets[*kind].push_back(d.id);
-    if (d.list_path.find_first_of(".[") == std::string::npos) targets[RefKind::Component].push_back(d.id);
+    auto add = [&](RefKind k) { targets[k].push_back(d.id), target_set[k].insert(d.id); };
+    if (kind) add(*kind);
+    if (d.list_path.find_first_of(".[") == std::string::npos) add(RefKind::Component);
   }
   for (const auto& r : ctx.refs) {
+    if (diag.full()) return;
     const auto& ids = targets[r.kind];
-    if (std::find(ids.begin(), ids.end(), r.target) == ids.end())
+    if (!target_set[r.kind].count(r.target))
       diag.error(r.where, fmt::format("no {} '{}'{}", kind_word(r.kind), r.target, did_you_mean(r.target, ids)));
   }
 }

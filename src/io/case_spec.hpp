@@ -178,6 +178,44 @@ struct RecordSpec {
   }
 };
 
+// One timed disturbance. `type` selects which of the other keys apply (checked when the model is
+// built, with this entry's location): bus_fault (bus, r_pu/x_pu, duration_s or duration_cycles),
+// branch_trip (branch, optional reclose_after_s), branch_close (branch), load_step (load, dp_mw,
+// dq_mvar), load_rejection (load, fraction), vref_step / pref_step (generator, delta_pu).
+struct DisturbanceSpec {
+  std::string id;
+  std::string type;
+  double t_s = 1.0;
+  std::string bus, branch, load, generator;
+  double r_pu = 0.0, x_pu = 0.0;
+  std::optional<double> duration_s, duration_cycles, reclose_after_s;
+  double dp_mw = 0.0, dq_mvar = 0.0;
+  double fraction = 1.0;
+  double delta_pu = 0.0;
+  SourceLoc where;
+  template <class V> void fields(V& v) {
+    v.loc(where);
+    v.text("id", id, {.doc = "disturbance name"});
+    v.text("type", type, {.choices = {"bus_fault", "branch_trip", "branch_close", "load_step",
+                                      "load_rejection", "vref_step", "pref_step"},
+                          .doc = "what happens"});
+    v.num("t_s", t_s, {.def = 1.0, .min = 0, .min_open = true, .doc = "instant, s"});
+    v.ref("bus", bus, {.kind = RefKind::Bus, .required = false, .doc = "faulted bus (bus_fault)"});
+    v.ref("branch", branch, {.kind = RefKind::Branch, .required = false, .doc = "switched line or transformer"});
+    v.ref("load", load, {.kind = RefKind::Load, .required = false, .doc = "stepped or rejected load"});
+    v.ref("generator", generator, {.kind = RefKind::Generator, .required = false, .doc = "generator whose Vref/Pref steps"});
+    v.num("r_pu", r_pu, {.def = 0.0, .min = 0, .doc = "fault resistance, system base"});
+    v.num("x_pu", x_pu, {.def = 0.0, .min = 0, .doc = "fault reactance, system base (r = x = 0: 1e-6 pu)"});
+    v.optional("duration_s", duration_s, "fault duration, s");
+    v.optional("duration_cycles", duration_cycles, "fault duration in cycles of the nominal frequency");
+    v.optional("reclose_after_s", reclose_after_s, "branch_trip: reclose after this long, s");
+    v.num("dp_mw", dp_mw, {.def = 0.0, .doc = "load_step: change of P"});
+    v.num("dq_mvar", dq_mvar, {.def = 0.0, .doc = "load_step: change of Q"});
+    v.num("fraction", fraction, {.def = 1.0, .min = 0, .max = 1, .doc = "load_rejection: share of the load dropped"});
+    v.num("delta_pu", delta_pu, {.def = 0.0, .min = -1, .max = 1, .doc = "vref_step / pref_step: step size"});
+  }
+};
+
 struct CaseSpec {
   std::string name;
   std::string description;
@@ -188,6 +226,7 @@ struct CaseSpec {
   std::vector<ShuntSpec> shunts;
   std::vector<LoadSpec> loads;
   std::vector<GeneratorSpec> generators;
+  std::vector<DisturbanceSpec> disturbances;
   SimulationSpec simulation;
   RecordSpec record;
 
@@ -203,6 +242,7 @@ struct CaseSpec {
     v.list("shunts", shunts, "fixed shunts");
     v.list("loads", loads, "loads");
     v.list("generators", generators, "generators (power-flow data; dynamics in their sub-blocks)");
+    v.list("disturbances", disturbances, "timed disturbances");
     v.sub("simulation", simulation, {.doc = "solver and run settings"});
     v.sub("record", record, {.doc = "what to write to timeseries.csv"});
   }

@@ -223,6 +223,7 @@ void Reader::textlist(const char* key, std::vector<std::string>& x, const char*)
 void Reader::finish() {
   if (!node_.is_map()) return;
   for (const auto& [k, v] : node_.map) {
+    if (ctx_.diag.full()) return;
     if (std::find(known_.begin(), known_.end(), k.scalar) != known_.end()) continue;
     std::string hint = did_you_mean(k.scalar, known_);
     if (hint.empty()) {

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_set>
 
 namespace tcsim::io {
 
@@ -108,6 +109,7 @@ class TreeBuilder : public YAML::EventHandler {
     YNode node;
     YAML::anchor_t anchor;
     std::optional<YNode> key;  // maps: key waiting for its value
+    std::unordered_set<std::string> keys;  // maps: for the duplicate check, linear in keys
   };
   struct Anchored {
     YNode node;
@@ -135,7 +137,7 @@ class TreeBuilder : public YAML::EventHandler {
   void open(const YAML::Mark& m, YNode::Kind kind, YAML::anchor_t a) {
     if (int(stack_.size()) + 1 > kMaxDepth)
       throw err(m, fmt::format("nesting deeper than {} levels", kMaxDepth));
-    stack_.push_back(Frame{leaf(m, kind), a, std::nullopt});
+    stack_.push_back(Frame{leaf(m, kind), a, std::nullopt, {}});
   }
   void close() {
     Frame f = std::move(stack_.back());
@@ -154,7 +156,7 @@ class TreeBuilder : public YAML::EventHandler {
     } else if (!top.key) {
       if (!n.is_scalar())
         throw BuildError{n.line, n.col, fmt::format("a mapping key must be a scalar, not a {}", n.kind_name())};
-      if (top.node.find(n.scalar)) throw BuildError{n.line, n.col, fmt::format("duplicate key '{}'", n.scalar)};
+      if (!top.keys.insert(n.scalar).second) throw BuildError{n.line, n.col, fmt::format("duplicate key '{}'", n.scalar)};
       top.key = std::move(n);
     } else {
       top.node.map.emplace_back(std::move(*top.key), std::move(n));

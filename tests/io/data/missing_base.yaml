@@ -1,0 +1,2 @@
+name: x
+extends: does_not_exist.yaml

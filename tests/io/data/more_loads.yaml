@@ -1,0 +1,2 @@
+loads:
+  - {id: D2, bus: "2", p_mw: 10}

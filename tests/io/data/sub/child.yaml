@@ -1,0 +1,2 @@
+extends: [../base.yaml, ../more_loads.yaml]
+simulation: {formulation: emt}

@@ -1,0 +1,3 @@
+extends: base.yaml
+generators:
+  - {id: G2, p_mv: 120}

@@ -1,0 +1,2 @@
+extends: typo_base.yaml
+name: child of typo
