@@ -1,0 +1,157 @@
+#include "machines/sync_machine.hpp"
+
+#include <cmath>
+
+#include "grid/phasor_bus.hpp"  // bus_vr / bus_vi: the variable-name contract (header-only)
+
+namespace tcsim::machines {
+
+using cplx = std::complex<double>;
+using engine::VarType;
+
+SyncMachine::SyncMachine(std::string id, const SyncMachineParams& params, const SyncMachineSetup& setup)
+    : Block(std::move(id)), p_(params), fp_(to_fundamental(params, setup.f_hz)), setup_(setup),
+      form_(setup.formulation) {
+  if (setup.s_system_mva <= 0) throw MachineDataError("gen." + this->id() + ": system MVA base must be > 0");
+  k_v_ = setup.bus_v_kv > 0 ? p_.V_kv / setup.bus_v_kv : 1.0;
+  k_i_ = (p_.S_mva / setup.s_system_mva) / k_v_;
+  saturation_ = p_.Asat > 0;
+}
+
+void SyncMachine::set_operating_point(cplx v_terminal, cplx s_terminal) {
+  setup_.v_terminal = v_terminal;
+  setup_.s_terminal = s_terminal;
+}
+
+void SyncMachine::declare(engine::Layout& l) {
+  const VarType stator = form_ == Formulation::Phasor ? VarType::Algebraic : VarType::Differential;
+  declare_own(l, {{"delta", VarType::Differential},
+                  {"omega", VarType::Differential},
+                  {"psi_d", stator},
+                  {"psi_q", stator},
+                  {"psi_0", stator},
+                  {"psi_fd", VarType::Differential},
+                  {"psi_1d", VarType::Differential},
+                  {"psi_1q", VarType::Differential},
+                  {"psi_2q", VarType::Differential},
+                  {"psi_ad", VarType::Algebraic},
+                  {"psi_aq", VarType::Algebraic}});
+}
+
+void SyncMachine::connect(const engine::Layout& l) {
+  var_[efd] = l.require(name() + ".efd", name());
+  var_[pm] = l.require(name() + ".pm", name());
+  var_[vr] = l.require(grid::bus_vr(setup_.bus), name());
+  var_[vi] = l.require(grid::bus_vi(setup_.bus), name());
+  eq_[bus_re] = var_[vr];
+  eq_[bus_im] = var_[vi];
+}
+
+void SyncMachine::initialise(double* y, double* yp) {
+  const FundamentalParams& m = fp_;
+  // Terminal quantities on the machine base.
+  const cplx v = setup_.v_terminal / k_v_;
+  const cplx s = setup_.s_terminal * (setup_.s_system_mva / p_.S_mva);
+  const cplx i = std::conj(s / v);  // injection
+
+  // Air-gap flux: in steady state (ω = 1, no damper currents) ψ_a = V + (R_a + jL_l) I in
+  // magnitude (ψ_ad = Im, ψ_aq = −Re in the rotor frame), so saturation is known before δ.
+  const double psi_at0 = std::abs(v + cplx(m.R_a, m.L_l) * i);
+  sat_on_ = saturation_ && psi_at0 > p_.psiT1_pu;
+  double K_sd = 1.0;
+  if (sat_on_) {
+    const double psi_I = p_.Asat * std::exp(p_.Bsat * (psi_at0 - p_.psiT1_pu));
+    K_sd = psi_at0 / (psi_at0 + psi_I);
+  }
+  const double K_sq = p_.saturate_q ? K_sd : 1.0;
+  const double L_ads = K_sd * m.L_adu, L_aqs = K_sq * m.L_aqu;
+
+  // The q axis lies along E_q = V + (R_a + jX_qs) I (Kundur §3.6, eq. 3.166 with saturated X_q).
+  const cplx E_q = v + cplx(m.R_a, m.L_l + L_aqs) * i;
+  const double d = std::arg(E_q);
+  const double sd = std::sin(d), cd = std::cos(d);
+  const double e_d = v.real() * sd - v.imag() * cd, e_q = v.real() * cd + v.imag() * sd;
+  const double i_d = i.real() * sd - i.imag() * cd, i_q = i.real() * cd + i.imag() * sd;
+
+  // Stator equations at ω = 1, p ψ = 0 (same in both formulations).
+  const double psi_d0 = e_q + m.R_a * i_q;
+  const double psi_q0 = -e_d - m.R_a * i_d;
+  const double psi_ad0 = psi_d0 + m.L_l * i_d;
+  const double psi_aq0 = psi_q0 + m.L_l * i_q;
+  // No damper current in steady state; the field current carries the d-axis magnetisation.
+  const double i_fd = psi_ad0 / L_ads + i_d;
+  const double psi_fd0 = psi_ad0 + m.L_fd * i_fd;
+
+  y[var_[delta]] = d;
+  y[var_[omega]] = 1.0;
+  y[var_[psi_d]] = psi_d0;
+  y[var_[psi_q]] = psi_q0;
+  y[var_[psi_0]] = 0.0;
+  y[var_[psi_fd]] = psi_fd0;
+  y[var_[psi_1d]] = psi_ad0;
+  y[var_[psi_1q]] = psi_aq0;
+  y[var_[psi_2q]] = psi_aq0;
+  y[var_[psi_ad]] = psi_ad0;
+  y[var_[psi_aq]] = psi_aq0;
+  for (int k = 0; k < efd; ++k) yp[var_[k]] = 0.0;
+
+  efd0_ = m.L_adu * i_fd;                      // E_fd = (L_adu / R_fd) e_fd, e_fd = R_fd i_fd
+  pm0_ = psi_d0 * i_q - psi_q0 * i_d;          // T_e at ω = 1 (and D Δω = 0)
+  delta0_ = d;
+  y[var_[efd]] = efd0_;
+  y[var_[pm]] = pm0_;
+}
+
+double SyncMachine::psi_at(const double* y) const { return std::hypot(y[var_[psi_ad]], y[var_[psi_aq]]); }
+
+void SyncMachine::roots(double, const double* y, const double*, double* g) const {
+  g[0] = psi_at(y) - p_.psiT1_pu;
+}
+
+bool SyncMachine::on_root(int, int direction, double, double*, double*) {
+  const bool before = sat_on_;
+  sat_on_ = direction > 0;
+  return sat_on_ != before;
+}
+
+bool SyncMachine::settle_modes(double, const double* y, const double*) {
+  if (!saturation_) return false;
+  const bool before = sat_on_;
+  sat_on_ = psi_at(y) > p_.psiT1_pu;
+  return sat_on_ != before;
+}
+
+SyncMachine::Currents SyncMachine::currents(const double* y) const {
+  const FundamentalParams& m = fp_;
+  Currents c{};
+  c.i_d = (y[var_[psi_ad]] - y[var_[psi_d]]) / m.L_l;
+  c.i_q = (y[var_[psi_aq]] - y[var_[psi_q]]) / m.L_l;
+  c.i_fd = (y[var_[psi_fd]] - y[var_[psi_ad]]) / m.L_fd;
+  c.T_e = y[var_[psi_d]] * c.i_q - y[var_[psi_q]] * c.i_d;
+  return c;
+}
+
+void SyncMachine::signal_names(std::vector<std::string>& names) const {
+  for (const char* q : {".delta_deg", ".omega_pu", ".p_mw", ".q_mvar", ".pe_pu", ".efd_pu", ".vt_pu", ".ifd_pu"})
+    names.push_back(name() + q);
+}
+
+void SyncMachine::signals(double, const double* y, const double*, double* out) const {
+  const Currents c = currents(y);
+  const double d = y[var_[delta]], w = y[var_[omega]];
+  const cplx v(y[var_[vr]], y[var_[vi]]);  // system base
+  // Injection in the network frame, converted to the system base (see header).
+  const cplx i = cplx(c.i_d, c.i_q) * cplx(std::sin(d), -std::cos(d)) * k_i_;
+  const cplx s = v * std::conj(i) * setup_.s_system_mva;
+  out[0] = d * 180.0 / M_PI;
+  out[1] = w;
+  out[2] = s.real();
+  out[3] = s.imag();
+  // Air-gap power: ω_emf T_e; in phasor mode ω_emf = 1, so it equals P_terminal + R_a I².
+  out[4] = (form_ == Formulation::Phasor ? 1.0 : w) * c.T_e;
+  out[5] = y[var_[efd]];
+  out[6] = std::abs(v) / k_v_;
+  out[7] = fp_.L_adu * c.i_fd;  // exciter base (X_ad i_fd): equals E_fd in steady state
+}
+
+}  // namespace tcsim::machines

@@ -1,0 +1,185 @@
+// Synchronous machine, 7th-order d-q-0 model (windings d, q, 0, fd, 1d, 1q, 2q, plus δ and ω) in
+// the flux-linkage form of Kundur §3.4.9, per unit on the machine base, time in seconds
+// (p = d/dt / ω_base in the book's per-unit-time equations). Book: Kundur 1994 (see
+// sync_machine_params.hpp for the parameter conversion).
+//
+// Variables (kind "gen", so gen.<id>.<name>):
+//   delta [rad]  angle of the q axis ahead of the synchronously rotating network frame
+//   omega [pu]   rotor speed, 1 = synchronous (governors read gen.<id>.omega)
+//   psi_d, psi_q, psi_0      stator flux linkages (algebraic in phasor mode)
+//   psi_fd, psi_1d, psi_1q, psi_2q   rotor flux linkages
+//   psi_ad, psi_aq           mutual (air-gap) flux linkages, algebraic: they carry saturation
+// Ports read (owned by an exciter/governor or an engine::HeldValue):
+//   gen.<id>.efd  field voltage E_fd in the EXCITER ("non-reciprocal", X_ad i_fd) base of Kundur
+//                 §8: E_fd = (L_adu / R_fd) e_fd, so E_fd = 1 gives 1 pu open-circuit terminal
+//                 voltage on the air-gap line. ST1A's output is fed in this unit.
+//   gen.<id>.pm   mechanical POWER, pu on the machine base; the torque is T_m = P_m / ω.
+//
+// Rotor frame: q axis at angle δ in the network frame, d axis 90° behind it, so a network phasor
+// V = (v_d + j v_q) e^{j(δ - π/2)}; currents i_d, i_q are positive out of the machine (generator
+// convention, Kundur §3.1).
+//
+// Formulation (DESIGN.md §3):
+//   phasor: stator flux derivatives dropped AND ω = 1 in the stator EMFs (ω ψ → ψ), the pair of
+//           simplifications Kundur §5.1 recommends together because their effects on the
+//           low-frequency response largely cancel; the swing equation keeps ω in T_m = P_m/ω and
+//           in the damping term. ψ_0 is held at 0 (balanced network; the row is ψ_0 = 0).
+//   emt:    full stator equations e_d = p ψ_d − ω ψ_q − R_a i_d ... with ψ_0 a state. The abc
+//           network interface is a later issue: today both modes use the phasor bus interface,
+//           which for emt is only meaningful for Jacobian and structure tests.
+//
+// Saturation (Kundur §3.8.2): L_ads = K_sd L_adu, K_sd = ψ_at / (ψ_at + ψ_I), ψ_at = |ψ_ad + jψ_aq|,
+// ψ_I = Asat exp(Bsat (ψ_at − ψT1)) for ψ_at > ψT1 and 0 below; K_sq = K_sd when saturate_q
+// (round rotor) else 1. The threshold is a mode switched by a root event (no branching on the
+// state inside the residual); note Kundur's characteristic jumps by Asat at ψT1.
+//
+// Network interface (the one place bases meet): machine-base quantities are converted with
+//   v_machine = v_bus / k_v,  i_bus = i_machine · (S_mva / S_system) / k_v,  k_v = V_kv / V_bus_kv,
+// and the machine adds −i_bus (its injection) to its bus's current-balance rows.
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "engine/block.hpp"
+#include "machines/sync_machine_params.hpp"
+
+namespace tcsim::machines {
+
+enum class Formulation { Phasor, Emt };
+
+struct SyncMachineSetup {
+  std::string bus;                     // terminal bus id (variables bus.<bus>.vr/vi)
+  double s_system_mva = 100;
+  double f_hz = 60;
+  double bus_v_kv = 0;                 // nominal kV of the bus; 0 = the machine's V_kv
+  Formulation formulation = Formulation::Phasor;
+  // Power-flow operating point, system base: terminal voltage phasor and output P + jQ.
+  std::complex<double> v_terminal{1.0, 0.0};
+  std::complex<double> s_terminal{0.0, 0.0};
+};
+
+class SyncMachine : public engine::Block<SyncMachine, 15, 13> {
+ public:
+  // Local variables: own (rows 0..10), then ports. Equations 11, 12: the bus rows.
+  enum Var : int {
+    delta, omega, psi_d, psi_q, psi_0, psi_fd, psi_1d, psi_1q, psi_2q, psi_ad, psi_aq,  // own
+    efd, pm, vr, vi,                                                                    // ports
+  };
+  enum Eq : int { bus_re = 11, bus_im = 12 };
+
+  // Validates and converts the data (throws MachineDataError).
+  SyncMachine(std::string id, const SyncMachineParams& params, const SyncMachineSetup& setup);
+
+  std::string kind() const override { return "gen"; }
+  void declare(engine::Layout& layout) override;
+  void connect(const engine::Layout& layout) override;
+  // Before exciters/governors/HeldValue (rank >= 2), which read the efd0/pm0 written here.
+  int init_rank() const override { return 1; }
+  void initialise(double* y, double* yp) override;
+  // A new power-flow point for the next initialise().
+  void set_operating_point(std::complex<double> v_terminal, std::complex<double> s_terminal);
+
+  // Saturation threshold ψ_at = ψT1 (only with Asat > 0).
+  int num_roots() const override { return saturation_ ? 1 : 0; }
+  void roots(double t, const double* y, const double* yp, double* g) const override;
+  bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  bool settle_modes(double t, const double* y, const double* yp) override;
+
+  void signal_names(std::vector<std::string>& names) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override;
+
+  template <class S>
+  void eval(double t, const S* x, const S* xp, S* f) const;
+
+  // For tests and the analysis layer.
+  const FundamentalParams& fundamental() const { return fp_; }
+  const SyncMachineParams& params() const { return p_; }
+  Formulation formulation() const { return form_; }
+  bool saturated() const { return sat_on_; }
+  double efd0() const { return efd0_; }    // E_fd written at initialisation, exciter base
+  double pm0() const { return pm0_; }      // P_m written at initialisation, machine base
+  double delta0() const { return delta0_; }
+  int var_index(Var v) const { return var_[v]; }
+
+ private:
+  SyncMachineParams p_;
+  FundamentalParams fp_;
+  SyncMachineSetup setup_;
+  Formulation form_;
+  double k_v_ = 1.0;    // V_kv / V_bus_kv
+  double k_i_ = 1.0;    // (S_mva / S_system) / k_v: machine-base current -> bus current
+  bool saturation_ = false;  // Asat > 0
+  bool sat_on_ = false;      // mode: ψ_at > ψT1
+  double efd0_ = 0, pm0_ = 0, delta0_ = 0;
+
+  double psi_at(const double* y) const;
+  // Air-gap torque and the winding currents at y (for signals).
+  struct Currents {
+    double i_d, i_q, i_fd, T_e;
+  };
+  Currents currents(const double* y) const;
+};
+
+template <class S>
+void SyncMachine::eval(double, const S* x, const S* xp, S* f) const {
+  using std::cos;
+  using std::exp;
+  using std::sin;
+  using std::sqrt;
+  const FundamentalParams& m = fp_;
+  const double wb = m.omega_base;
+  const bool phasor = form_ == Formulation::Phasor;
+
+  // Winding currents from the flux linkages, with ψ_ad = L_ads(−i_d + i_fd + i_1d) and
+  // ψ_aq = L_aqs(−i_q + i_1q + i_2q) carried as variables:
+  const S i_d = (x[psi_ad] - x[psi_d]) / m.L_l;     // ψ_d  = −(L_ad + L_l) i_d + L_ad(i_fd + i_1d)  (Kundur eq. 3.127)
+  const S i_q = (x[psi_aq] - x[psi_q]) / m.L_l;     // ψ_q  = −(L_aq + L_l) i_q + L_aq(i_1q + i_2q)  (3.128)
+  const S i_fd = (x[psi_fd] - x[psi_ad]) / m.L_fd;  // ψ_fd = L_ffd i_fd + L_ad(i_1d − i_d)          (3.130)
+  const S i_1d = (x[psi_1d] - x[psi_ad]) / m.L_1d;  // ψ_1d = L_11d i_1d + L_ad(i_fd − i_d)          (3.131)
+  const S i_1q = (x[psi_1q] - x[psi_aq]) / m.L_1q;  // ψ_1q = L_11q i_1q + L_aq(i_2q − i_q)          (3.132)
+  const S i_2q = (x[psi_2q] - x[psi_aq]) / m.L_2q;  // ψ_2q = L_22q i_2q + L_aq(i_1q − i_q)          (3.133)
+
+  // Saturation factors (Kundur §3.8.2).
+  S K_sd = S(1.0), K_sq = S(1.0);
+  if (sat_on_) {
+    const S psi_at_ = sqrt(x[psi_ad] * x[psi_ad] + x[psi_aq] * x[psi_aq]);
+    const S psi_I = p_.Asat * exp(p_.Bsat * (psi_at_ - p_.psiT1_pu));
+    K_sd = psi_at_ / (psi_at_ + psi_I);
+    if (p_.saturate_q) K_sq = K_sd;
+  }
+  f[psi_ad] = x[psi_ad] - K_sd * m.L_adu * (-i_d + i_fd + i_1d);
+  f[psi_aq] = x[psi_aq] - K_sq * m.L_aqu * (-i_q + i_1q + i_2q);
+
+  // Terminal voltage in the rotor frame, machine base.
+  const S sd = sin(x[delta]), cd = cos(x[delta]);
+  const S e_d = (x[vr] * sd - x[vi] * cd) / k_v_;
+  const S e_q = (x[vr] * cd + x[vi] * sd) / k_v_;
+
+  // Stator (Kundur eqs. 3.120-3.122); phasor: p ψ dropped and ω = 1 in the EMFs.
+  const S w_emf = phasor ? S(1.0) : x[omega];
+  const double p_stator = phasor ? 0.0 : 1.0 / wb;
+  f[psi_d] = p_stator * xp[psi_d] - w_emf * x[psi_q] - m.R_a * i_d - e_d;  // e_d = p ψ_d − ω ψ_q − R_a i_d
+  f[psi_q] = p_stator * xp[psi_q] + w_emf * x[psi_d] - m.R_a * i_q - e_q;  // e_q = p ψ_q + ω ψ_d − R_a i_q
+  f[psi_0] = phasor ? S(x[psi_0]) : S(xp[psi_0] / wb);                      // e_0 = p ψ_0 − R_a i_0, i_0 = 0 until abc
+
+  // Rotor (Kundur eqs. 3.123-3.126); e_fd = (R_fd / L_adu) E_fd converts the exciter base.
+  const S e_fd = (m.R_fd / m.L_adu) * x[efd];
+  f[psi_fd] = xp[psi_fd] / wb - (e_fd - m.R_fd * i_fd);
+  f[psi_1d] = xp[psi_1d] / wb + m.R_1d * i_1d;
+  f[psi_1q] = xp[psi_1q] / wb + m.R_1q * i_1q;
+  f[psi_2q] = xp[psi_2q] / wb + m.R_2q * i_2q;
+
+  // Motion (Kundur §3.9): 2H dω/dt = T_m − T_e − D Δω, dδ/dt = ω_base Δω, T_m = P_m / ω.
+  const S T_e = x[psi_d] * i_q - x[psi_q] * i_d;  // air-gap torque (Kundur eq. 3.117)
+  f[delta] = xp[delta] - wb * (x[omega] - 1.0);
+  f[omega] = 2 * p_.H_s * xp[omega] - (x[pm] / x[omega] - T_e - p_.D_pu * (x[omega] - 1.0));
+
+  // Injection into the bus, system base; the bus rows take the current drawn, i.e. minus it.
+  const S i_r = i_d * sd + i_q * cd, i_i = -i_d * cd + i_q * sd;
+  f[bus_re] = -k_i_ * i_r;
+  f[bus_im] = -k_i_ * i_i;
+}
+
+}  // namespace tcsim::machines
