@@ -1,0 +1,90 @@
+// Limiter modes shared by the exciter and governor models (../shared/DESIGN.md §2: limits are
+// modes switched by root events, never min/max inside the residual).
+//
+// Two kinds, as IEEE 421.5-2005 Annex E distinguishes them (and the 1973 PAS-92 governor report
+// draws them):
+//  - StaticClamp: a windup (static) limit on a signal u: the output is u, max or min; nothing
+//    upstream is held, so the output comes off the limit as soon as u re-enters the band.
+//    Roots: u - max and u - min, in both modes.
+//  - NonWindup: a limit on a lag or integrator state x: at a limit with the derivative pushing
+//    outward the state is held there (x' = 0); it is released as soon as the unclamped derivative
+//    points back inside, so there is no wind-up to unwind. Roots: free, x - max / x - min; held,
+//    the unclamped derivative d (released where it falls through zero at max, rises at min).
+#pragma once
+
+#include <cstdint>
+
+namespace tcsim::machines {
+
+enum class Lim : std::int8_t { Free, High, Low };
+
+struct StaticClamp {
+  Lim mode = Lim::Free;
+
+  template <class S, class H, class L>
+  S out(const S& u, const H& hi, const L& lo) const {
+    return mode == Lim::Free ? u : mode == Lim::High ? S(hi) : S(lo);
+  }
+  // Root pair: [0] = u - hi, [1] = u - lo.
+  void roots(double u, double hi, double lo, double* g) const {
+    g[0] = u - hi;
+    g[1] = u - lo;
+  }
+  int dir_hi() const { return mode == Lim::High ? -1 : +1; }
+  int dir_lo() const { return mode == Lim::Low ? +1 : -1; }
+  bool on_root(int which, int dir) {
+    const Lim old = mode;
+    if (which == 0) {
+      if (mode == Lim::Free && dir > 0) mode = Lim::High;
+      else if (mode == Lim::High && dir < 0) mode = Lim::Free;
+    } else {
+      if (mode == Lim::Free && dir < 0) mode = Lim::Low;
+      else if (mode == Lim::Low && dir > 0) mode = Lim::Free;
+    }
+    return mode != old;
+  }
+  // After a jump (timed event, re-initialisation): the mode the value of u calls for.
+  bool settle(double u, double hi, double lo) {
+    const Lim old = mode;
+    mode = u > hi ? Lim::High : u < lo ? Lim::Low : Lim::Free;
+    return mode != old;
+  }
+};
+
+struct NonWindup {
+  Lim mode = Lim::Free;
+
+  // Root pair from the state x and its unclamped derivative d (any positive multiple will do).
+  void roots(double x, double d, double hi, double lo, double* g) const {
+    g[0] = mode == Lim::High ? d : x - hi;
+    g[1] = mode == Lim::Low ? d : x - lo;
+  }
+  int dir_hi() const { return mode == Lim::High ? -1 : +1; }
+  int dir_lo() const { return mode == Lim::Low ? +1 : -1; }
+  // Returns true if the mode changed; the caller then snaps x onto the limit when it clamps.
+  bool on_root(int which, int dir) {
+    const Lim old = mode;
+    if (which == 0) {
+      if (mode == Lim::Free && dir > 0) mode = Lim::High;
+      else if (mode == Lim::High && dir < 0) mode = Lim::Free;
+    } else {
+      if (mode == Lim::Free && dir < 0) mode = Lim::Low;
+      else if (mode == Lim::Low && dir > 0) mode = Lim::Free;
+    }
+    return mode != old;
+  }
+  bool settle(double x, double d, double hi, double lo) {
+    const Lim old = mode;
+    if (mode == Lim::Free) {
+      if (x >= hi && d > 0) mode = Lim::High;
+      else if (x <= lo && d < 0) mode = Lim::Low;
+    } else if ((mode == Lim::High && d < 0) || (mode == Lim::Low && d > 0)) {
+      mode = Lim::Free;
+    }
+    return mode != old;
+  }
+  bool held() const { return mode != Lim::Free; }
+  double limit(double hi, double lo) const { return mode == Lim::High ? hi : lo; }
+};
+
+}  // namespace tcsim::machines
