@@ -190,7 +190,7 @@ std::string bus_mismatch_text(const Network& net, const SparseYbus& y, const Eig
 // One Newton-Raphson solve for fixed bus types. Returns the iterations taken.
 int newton(const Network& net, const SparseYbus& y, const std::vector<BusSchedule>& sched,
            const PowerFlowOptions& opt, Eigen::VectorXd& vm, Eigen::VectorXd& va,
-           int iterations_before, double& final_norm) {
+           int iterations_before, std::vector<double>& history) {
   const Indexing ix = make_indexing(sched);
   const Eigen::VectorXcd s_spec = specified_injection(sched);
   const int npvpq = static_cast<int>(ix.pvpq.size());
@@ -204,7 +204,7 @@ int newton(const Network& net, const SparseYbus& y, const std::vector<BusSchedul
   for (int it = 0;; ++it) {
     const Eigen::VectorXcd v = voltages();
     const Mismatch m = mismatch(y, v, s_spec, ix);
-    final_norm = m.norm;
+    history.push_back(m.norm);
     const int total = iterations_before + it;
     if (m.norm < opt.tolerance_pu) return it;
     if (!std::isfinite(m.norm) || m.norm > kDivergedPu)
@@ -330,16 +330,15 @@ PowerFlowResult solve_power_flow(const Network& net, const PowerFlowOptions& opt
 
   const SparseYbus y = net.ybus();
   PowerFlowResult res;
-  double norm = 0;
   for (int round = 0;; ++round) {
-    res.iterations += newton(net, y, sched, opt, vm, va, res.iterations, norm);
+    res.iterations += newton(net, y, sched, opt, vm, va, res.iterations, res.mismatch_history);
     if (!opt.enforce_q_limits || !switch_q_limits(y, vm, va, sched)) break;
     if (round + 1 >= opt.max_q_limit_rounds)
       throw PowerFlowError(fmt::format(
           "power flow: generator Q limits still switching PV/PQ after {} rounds ({} iterations)",
           opt.max_q_limit_rounds, res.iterations));
   }
-  res.max_mismatch_pu = norm;
+  res.max_mismatch_pu = res.mismatch_history.back();
 
   // Results in MW / Mvar.
   const double sb = net.s_base_mva;

@@ -64,6 +64,7 @@ struct PowerFlowResult {
   Eigen::VectorXcd v;  // complex bus voltages, pu, for initialising dynamic models
   int iterations = 0;  // Newton iterations in total
   double max_mismatch_pu = 0;
+  std::vector<double> mismatch_history;   // max mismatch (pu) before each iteration, and final
   double losses_mw = 0, losses_mvar = 0;  // sum over in-service branches (series + charging)
 };
 

@@ -281,6 +281,22 @@ TEST(PowerFlow, StartsFromCaseValues) {
   EXPECT_NEAR(again.buses[3].angle_deg, first.buses[3].angle_deg, 1e-9);
 }
 
+TEST(PowerFlow, NewtonConvergesQuadratically) {
+  // A wrong Jacobian entry still converges, but only linearly: e_{k+1} ≈ c e_k with c not small.
+  // Exact derivatives give e_{k+1} <= C e_k² once close (here C stays below ~10).
+  const PowerFlowResult res =
+      solve_power_flow(build_network(meshed_five_bus()), {.flat_start = true});
+  const auto& e = res.mismatch_history;
+  ASSERT_EQ(e.size(), static_cast<std::size_t>(res.iterations + 1));
+  int checked = 0;
+  for (std::size_t k = 1; k + 1 < e.size(); ++k) {
+    if (e[k] > 1e-2 || e[k + 1] < 1e-13) continue;  // pre-asymptotic, or at round-off
+    EXPECT_LT(e[k + 1], 10 * e[k] * e[k]) << "iteration " << k;
+    ++checked;
+  }
+  EXPECT_GE(checked, 1);
+}
+
 TEST(PowerFlow, NonConvergenceNamesIterationsAndWorstBus) {
   // 1000 MW over x = 0.5 pu: far beyond the transfer limit (~V²/2X = 100 MW); no solution.
   const Network net = build_network(two_bus(0.0, 0.5, 1000, 100, 1.0, 0));
