@@ -67,6 +67,7 @@ set_target_properties(tcsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_D
 
 enable_testing()
 add_subdirectory(tests)
+include(cmake/fuzz.cmake)
 if(benchmark_FOUND)
   add_subdirectory(bench)
 endif()

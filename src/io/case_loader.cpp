@@ -338,7 +338,7 @@ void apply_override(YNode& root, const std::string& text, int index, Diagnostics
       if (!next) {
         YNode key = fresh(YNode::Kind::Scalar, s.col);
         key.scalar = s.text;
-        cur->map.emplace_back(std::move(key), fresh(last ? YNode::Kind::Null : YNode::Kind::Map, s.col));
+        cur->map.push_back(YEntry{std::move(key), fresh(last ? YNode::Kind::Null : YNode::Kind::Map, s.col)});
         next = &cur->map.back().second;
       }
       next_path = walked.empty() ? s.text : walked + "." + s.text;

@@ -159,7 +159,7 @@ class TreeBuilder : public YAML::EventHandler {
       if (!top.keys.insert(n.scalar).second) throw BuildError{n.line, n.col, fmt::format("duplicate key '{}'", n.scalar)};
       top.key = std::move(n);
     } else {
-      top.node.map.emplace_back(std::move(*top.key), std::move(n));
+      top.node.map.push_back(YEntry{std::move(*top.key), std::move(n)});
       top.key.reset();
     }
   }
@@ -212,7 +212,7 @@ void merge_into(YNode& base, YNode over) {
       if (YNode* b = base.find(k.scalar))
         merge_into(*b, std::move(v));
       else
-        base.map.emplace_back(std::move(k), std::move(v));
+        base.map.push_back(YEntry{std::move(k), std::move(v)});
     }
   } else if (base.is_seq() && over.is_seq() && !base.seq.empty() && !over.seq.empty() &&
              all_have_ids(base) && all_have_ids(over)) {

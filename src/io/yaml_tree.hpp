@@ -12,12 +12,14 @@
 
 namespace tcsim::io {
 
+struct YEntry;
+
 struct YNode {
   enum class Kind { Null, Scalar, Map, Seq };
   Kind kind = Kind::Null;
   std::string scalar;   // Scalar only
   bool quoted = false;  // Scalar written in quotes / block style: always text, never a number
-  std::vector<std::pair<YNode, YNode>> map;  // key (a Scalar) -> value, in document order
+  std::vector<YEntry> map;  // key (a Scalar) -> value, in document order
   std::vector<YNode> seq;
   std::shared_ptr<const std::string> file;
   int line = 0, col = 0;  // 1-based
@@ -33,6 +35,12 @@ struct YNode {
   // Where this node is, with the given field path, for error messages.
   SourceLoc where(std::string path) const;
   const char* kind_name() const;  // "null", "scalar", "mapping", "sequence"
+};
+
+// A map entry (a struct rather than std::pair: pair needs YNode complete, vector does not).
+struct YEntry {
+  YNode first;   // the key
+  YNode second;  // the value
 };
 
 // Hard limits: they keep hostile input from exhausting stack or memory.
