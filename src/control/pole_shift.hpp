@@ -1,0 +1,128 @@
+// Adaptive pole-shift controller (paper §II-B), sampled with period Ts. Each sample:
+//   1. constrained extended RLS update with y(t) (eq. 2–8, control/rls.hpp);
+//   2. pole-shift design for the new a, b: factor M (eq. 12);
+//   3. u(α) = Xᵀ M⁻¹ L(α) (eq. 14), X = [−u(t−1)..−u(t−nf), −y(t)..−y(t−ng)], a polynomial of
+//      degree na in α, and ŷ(t+1) = Xᵀβ + b1 u(α) (eq. 17; plus Σ c_k ε(t+1−k) when
+//      predict_noise_terms, the extended-LS one-step predictor);
+//   4. α minimising J = (ŷ(t+1) − y_r(t+1))² + μ(α − αss)² (eq. 18), a polynomial of degree 2·na,
+//      over |α| ≤ (1 − margin)/λmax (λmax = largest |root| of the identified A) ∩
+//      [alpha_min, alpha_max], subject to u_min ≤ u(α) ≤ u_max:
+//        "exact": feasible set = union of intervals bounded by the real roots of u(α) − u_min/max;
+//                 candidates are its ends and the real roots of J′ inside; least J wins;
+//        "nelder_mead": the paper's 1-D simplex, warm-started at the previous α, with a
+//                 quadratic penalty for leaving the feasible set;
+//      when no α satisfies the u-limits, the α whose u(α) is nearest to them is used;
+//   5. u = u(α) + dither·PRBS, clipped to the output limits (and the optional rate limit).
+// Everything is sized at construction; step() does no heap allocation.
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include "control/pole_shift_design.hpp"
+#include "control/poly.hpp"
+#include "control/random.hpp"
+#include "control/rls.hpp"
+
+namespace tcsim::control {
+
+struct PoleShiftConfig {
+  double Ts_s = 0.1;
+  RlsConfig rls;
+  std::string alpha_search = "exact";  // "exact" | "nelder_mead"
+  double mu = 0.01;                    // weight of (α − αss)² in eq. 18
+  double alpha_ss = 0.6;               // steady-state pole-shift factor
+  double alpha_min = -1.0, alpha_max = 1.0;  // further bounds on α (besides 1/λmax)
+  double stability_margin = 0.02;      // |α| λmax ≤ 1 − margin
+  double u_min = -1.0, u_max = 1.0;    // output limits (and eq. 18 constraint)
+  double du_max_per_s = 0.0;           // output rate limit, units/s; 0 = none
+  double dither = 0.0;                 // PRBS amplitude added to u
+  long nm_max_iter = 20;
+  double nm_tol = 1e-4;                // NM stops when the simplex is shorter than this
+  double nm_step = 0.05;               // initial simplex edge
+  bool predict_noise_terms = true;
+  double rcond_min = 1e-10;            // below: design skipped, u = dither only
+  long seed = 1;                       // PRBS seed; set by the case runner from simulation.seed
+
+  template <class V> void fields(V& v) {
+    v.num("Ts_s", Ts_s, {.def = 0.1, .min = 0, .min_open = true, .doc = "sample period, s"});
+    v.sub("rls", rls, {.doc = "constrained extended RLS identifier"});
+    v.text("alpha_search", alpha_search, {.def = std::string("exact"), .choices = {"exact", "nelder_mead"}, .doc = "minimiser of eq. 18"});
+    v.num("mu", mu, {.def = 0.01, .min = 0, .doc = "weight of (alpha - alpha_ss)^2 in eq. 18"});
+    v.num("alpha_ss", alpha_ss, {.def = 0.6, .min = -1, .max = 1, .doc = "steady-state pole-shift factor"});
+    v.num("alpha_min", alpha_min, {.def = -1.0, .min = -1, .max = 1, .doc = "lower bound of alpha"});
+    v.num("alpha_max", alpha_max, {.def = 1.0, .min = -1, .max = 1, .doc = "upper bound of alpha"});
+    v.num("stability_margin", stability_margin, {.def = 0.02, .min = 0, .max = 1, .max_open = true, .doc = "|alpha| lambda_max <= 1 - margin"});
+    v.num("u_min", u_min, {.def = -1.0, .doc = "output lower limit"});
+    v.num("u_max", u_max, {.def = 1.0, .doc = "output upper limit"});
+    v.num("du_max_per_s", du_max_per_s, {.def = 0.0, .min = 0, .doc = "output rate limit, units/s (0 = none)"});
+    v.num("dither", dither, {.def = 0.0, .min = 0, .doc = "PRBS dither amplitude"});
+    v.integer("nm_max_iter", nm_max_iter, {.def = 20, .min = 1, .max = 1000, .doc = "Nelder-Mead iteration cap"});
+    v.num("nm_tol", nm_tol, {.def = 1e-4, .min = 0, .min_open = true, .doc = "Nelder-Mead simplex length tolerance"});
+    v.num("nm_step", nm_step, {.def = 0.05, .min = 0, .min_open = true, .doc = "Nelder-Mead initial simplex edge"});
+    v.flag("predict_noise_terms", predict_noise_terms, {.def = true, .doc = "include C terms in yhat(t+1)"});
+    v.num("rcond_min", rcond_min, {.def = 1e-10, .min = 0, .doc = "skip the design when M is this ill-conditioned"});
+  }
+};
+
+// Eq. 18 on one sample, as polynomials in α.
+struct AlphaProblem {
+  Poly u;  // u(α)
+  Poly J;  // J(α)
+  double lo = -1, hi = 1;
+  double u_min = -std::numeric_limits<double>::infinity();
+  double u_max = std::numeric_limits<double>::infinity();
+};
+
+struct AlphaResult {
+  double alpha = 0;
+  double J = 0;
+  bool feasible = true;  // u(α) within limits
+  int iterations = 0;    // Nelder–Mead only
+  bool converged = true;
+};
+
+AlphaResult alpha_exact(const AlphaProblem& p);
+AlphaResult alpha_nelder_mead(const AlphaProblem& p, double start, double step, int max_iter, double tol);
+// Feasible α set as up to kMaxPolyDeg + 1 disjoint intervals [lo_i, hi_i]; returns the count.
+int alpha_feasible_intervals(const AlphaProblem& p, double (*iv)[2]);
+
+struct PoleShiftState {
+  bool designed = false;  // M was well conditioned and α was chosen
+  double alpha = 0, alpha_lo = 0, alpha_hi = 0, lambda_max = 0;
+  double u_alpha = 0;  // u(α) before dither and limits
+  double u = 0;        // output
+  double y_hat = 0;    // ŷ(t+1) for the output u
+  double J = 0;
+  bool feasible = true;
+  int nm_iterations = 0;
+  bool nm_converged = true;
+};
+
+class PoleShiftController {
+ public:
+  explicit PoleShiftController(const PoleShiftConfig& cfg);  // throws std::invalid_argument
+  void reset();
+  // One sample: y = y(t), y_ref_next = y_r(t+1). Returns u(t).
+  double step(double y, double y_ref_next);
+
+  const PoleShiftState& state() const { return st_; }
+  const ExtendedRls& rls() const { return rls_; }
+  const PoleShiftSolver& solver() const { return solver_; }
+  const AlphaProblem& problem() const { return prob_; }  // of the last designed sample
+  const PoleShiftConfig& config() const { return cfg_; }
+
+ private:
+  PoleShiftConfig cfg_;
+  bool exact_;
+  ExtendedRls rls_;
+  PoleShiftSolver solver_;
+  Prbs prbs_;
+  AlphaProblem prob_;
+  PoleShiftState st_;
+  double alpha_prev_;
+  static constexpr int kH = PoleShiftSolver::kMaxW;
+  double yc_[kH] = {}, uc_[kH] = {};  // y(t), y(t−1), ..; u(t−1), u(t−2), ..
+};
+
+}  // namespace tcsim::control

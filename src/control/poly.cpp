@@ -1,0 +1,144 @@
+#include "control/poly.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unsupported/Eigen/Polynomials>
+
+namespace tcsim::control {
+
+Poly Poly::derivative() const {
+  Poly d;
+  d.deg = deg > 0 ? deg - 1 : 0;
+  for (int i = 1; i <= deg; ++i) d.c[i - 1] = i * c[i];
+  return d;
+}
+
+void Poly::trim(double rel_tol) {
+  double m = 0;
+  for (int i = 0; i <= deg; ++i) m = std::max(m, std::abs(c[i]));
+  while (deg > 0 && std::abs(c[deg]) <= rel_tol * m) c[deg--] = 0;
+}
+
+Poly operator*(const Poly& p, const Poly& q) {
+  Poly r;
+  r.deg = std::min(p.deg + q.deg, kMaxPolyDeg);
+  for (int i = 0; i <= p.deg; ++i)
+    for (int j = 0; j <= q.deg && i + j <= kMaxPolyDeg; ++j) r.c[i + j] += p.c[i] * q.c[j];
+  return r;
+}
+
+Poly operator+(const Poly& p, const Poly& q) {
+  Poly r;
+  r.deg = std::max(p.deg, q.deg);
+  for (int i = 0; i <= r.deg; ++i) r.c[i] = (i <= p.deg ? p.c[i] : 0.0) + (i <= q.deg ? q.c[i] : 0.0);
+  return r;
+}
+
+Poly operator*(double s, const Poly& p) {
+  Poly r = p;
+  for (int i = 0; i <= r.deg; ++i) r.c[i] *= s;
+  return r;
+}
+
+namespace {
+
+template <int D>
+int roots_fixed(const Poly& p, std::complex<double>* out) {
+  Eigen::Map<const Eigen::Matrix<double, D + 1, 1>> coeffs(p.c.data());
+  Eigen::PolynomialSolver<double, D> solver(coeffs);
+  const auto& r = solver.roots();
+  for (int i = 0; i < D; ++i) out[i] = r[i];
+  return D;
+}
+
+template <int... Ds>
+int roots_dispatch(const Poly& p, std::complex<double>* out, std::integer_sequence<int, Ds...>) {
+  int n = 0;
+  // Fold over the candidate degrees; exactly one matches p.deg (1..kMaxPolyDeg).
+  ((p.deg == Ds + 1 ? (n = roots_fixed<Ds + 1>(p, out), true) : false) || ...);
+  return n;
+}
+
+}  // namespace
+
+int poly_roots(const Poly& p_in, std::complex<double>* out) {
+  Poly p = p_in;
+  p.trim();
+  if (p.deg == 0) return 0;
+  if (p.deg <= kMaxFixedRootDeg)
+    return roots_dispatch(p, out, std::make_integer_sequence<int, kMaxFixedRootDeg>{});
+  // Degrees above the model orders (tests only): the dynamic solver, which allocates.
+  Eigen::Map<const Eigen::VectorXd> coeffs(p.c.data(), p.deg + 1);
+  Eigen::PolynomialSolver<double, Eigen::Dynamic> solver(coeffs);
+  for (int i = 0; i < p.deg; ++i) out[i] = solver.roots()[i];
+  return p.deg;
+}
+
+double max_root_abs(const Poly& p) {
+  std::array<std::complex<double>, kMaxPolyDeg> r;
+  const int n = poly_roots(p, r.data());
+  double m = 0;
+  for (int i = 0; i < n; ++i) m = std::max(m, std::abs(r[i]));
+  return m;
+}
+
+namespace {
+
+// p is monotone on [a, b] with p(a), p(b) of opposite signs: bracketed Newton, bisection when a
+// Newton step leaves the bracket.
+double polish(const Poly& p, const Poly& dp, double a, double b, double fa) {
+  double x = 0.5 * (a + b);
+  for (int it = 0; it < 100; ++it) {
+    const double f = p(x);
+    if (f == 0) return x;
+    if ((f < 0) == (fa < 0)) {
+      a = x;
+      fa = f;
+    } else {
+      b = x;
+    }
+    const double d = dp(x);
+    double xn = d != 0 ? x - f / d : 0.5 * (a + b);
+    if (!(xn > a && xn < b)) xn = 0.5 * (a + b);
+    if (std::abs(xn - x) <= 4e-16 * (1 + std::abs(x)) || b - a <= 4e-16 * (1 + std::abs(x))) return xn;
+    x = xn;
+  }
+  return x;
+}
+
+}  // namespace
+
+int real_roots_in(const Poly& p_in, double lo, double hi, double* out) {
+  Poly p = p_in;
+  p.trim();
+  if (p.deg == 0 || !(lo <= hi)) return 0;  // a nonzero constant has no roots; zero is ignored
+  if (p.deg == 1) {
+    const double r = -p.c[0] / p.c[1];
+    if (r >= lo && r <= hi) {
+      out[0] = r;
+      return 1;
+    }
+    return 0;
+  }
+  const Poly dp = p.derivative();
+  std::array<double, kMaxPolyDeg + 1> pts;
+  pts[0] = lo;
+  int np = 1 + real_roots_in(dp, lo, hi, pts.data() + 1);
+  pts[np++] = hi;
+  int n = 0;
+  double fa = p(pts[0]);
+  if (fa == 0) out[n++] = pts[0];
+  for (int k = 0; k + 1 < np; ++k) {
+    const double a = pts[k], b = pts[k + 1];
+    const double fb = p(b);
+    if (fb == 0) {
+      if (n == 0 || out[n - 1] != b) out[n++] = b;
+    } else if (fa != 0 && (fa < 0) != (fb < 0)) {
+      out[n++] = polish(p, dp, a, b, fa);
+    }
+    fa = fb;
+  }
+  return n;
+}
+
+}  // namespace tcsim::control

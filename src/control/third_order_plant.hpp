@@ -1,0 +1,100 @@
+// The nonlinear third-order discrete test plant of paper §II-C (Fig. 2), our first control bench:
+//   A(z⁻¹) y(t) = B(z⁻¹) u_act(t) + e(t),
+//   A = (1 + 0.8 z⁻¹)(1 − 1.4 z⁻¹ + 1.13 z⁻²) = 1 − 0.6 z⁻¹ + 0.01 z⁻² + 0.904 z⁻³
+//       (poles −0.8 and 0.7 ± j0.8, |0.7 ± j0.8| = 1.063: unstable),
+//   B = 2.0 z⁻¹ + 1.2 z⁻² + 0.4 z⁻³ (our choice — the paper only draws it: zeros −0.3 ± j0.332,
+//       minimum phase; DC gain B(1)/A(1) = 3.6/1.314 = 2.74 ≫ 1/0.55, so y = ±1 needs
+//       u = ±0.365, inside the ±0.55 saturation with room to reject noise),
+//   u_act = rate-limit(saturate(u, ±0.55), 0.8 units/s), e white Gaussian, σ = 0.01 (1 %).
+// Reference: square wave ±1 (first half-period +1).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "control/pole_shift.hpp"
+#include "control/random.hpp"
+#include "io/case_spec.hpp"
+#include "io/timeseries.hpp"
+
+namespace tcsim::control {
+
+struct ThirdOrderPlantSpec {
+  double Ts_s = 0.1;
+  std::vector<double> a = {-0.6, 0.01, 0.904};
+  std::vector<double> b = {2.0, 1.2, 0.4};
+  double u_sat = 0.55;
+  double slew_per_s = 0.8;
+  double noise_std = 0.01;
+  double ref_amplitude = 1.0;
+  double ref_period_s = 20.0;
+
+  template <class V> void fields(V& v) {
+    v.num("Ts_s", Ts_s, {.def = 0.1, .min = 0, .min_open = true, .doc = "sample period, s"});
+    v.numlist("a", a, {}, "A(z^-1) = 1 + a1 z^-1 + ...; default poles -0.8, 0.7 +- j0.8");
+    v.numlist("b", b, {}, "B(z^-1) = b1 z^-1 + ...; default 2.0, 1.2, 0.4 (DC gain 2.74)");
+    v.num("u_sat", u_sat, {.def = 0.55, .min = 0, .min_open = true, .doc = "actuator saturation, +-units"});
+    v.num("slew_per_s", slew_per_s, {.def = 0.8, .min = 0, .min_open = true, .doc = "actuator slew limit, units/s"});
+    v.num("noise_std", noise_std, {.def = 0.01, .min = 0, .doc = "white equation noise, standard deviation"});
+    v.num("ref_amplitude", ref_amplitude, {.def = 1.0, .doc = "square-wave reference amplitude"});
+    v.num("ref_period_s", ref_period_s, {.def = 20.0, .min = 0, .min_open = true, .doc = "square-wave period, s"});
+  }
+};
+
+class ThirdOrderPlant {
+ public:
+  ThirdOrderPlant(const ThirdOrderPlantSpec& spec, std::uint64_t seed);
+  double y() const { return y_[0]; }        // y(t)
+  double u_act() const { return ua_[0]; }   // actuator output applied at t−1 → latest
+  // Applies u(t) through the actuator and advances to y(t+1). Returns the actuator output.
+  double step(double u_cmd);
+  double reference(double t) const;
+
+ private:
+  ThirdOrderPlantSpec s_;
+  Gaussian noise_;
+  double y_[8] = {}, ua_[8] = {};  // newest first
+};
+
+struct PoleShiftControllerSpec {
+  std::string id = "ps";
+  std::string type = "pole_shift";
+  std::string input = "plant.y";
+  std::string actuator = "plant.u";
+  PoleShiftConfig pole_shift;
+  template <class V> void fields(V& v) {
+    v.text("id", id, {.doc = "controller id; signals ctrl.<id>.*"});
+    v.text("type", type, {.choices = {"pole_shift"}, .doc = "controller type"});
+    v.text("input", input, {.def = std::string("plant.y"), .doc = "measured signal"});
+    v.text("actuator", actuator, {.def = std::string("plant.u"), .doc = "actuated input"});
+    pole_shift.fields(v);  // parameters inline in the same map
+  }
+};
+
+// The case file cases/examples/third_order_plant.yaml.
+struct ThirdOrderPlantCase {
+  std::string name = "third_order_plant";
+  std::string description;
+  io::SimulationSpec simulation;  // t_end and seed are used
+  ThirdOrderPlantSpec plant;
+  std::vector<PoleShiftControllerSpec> controllers;  // exactly one (pole_shift)
+
+  template <class V> void fields(V& v) {
+    v.text("name", name, {.def = std::string(""), .doc = "case name"});
+    v.text("description", description, {.def = std::string(""), .doc = "free text"});
+    v.sub("simulation", simulation, {.doc = "t_end and seed"});
+    v.sub("plant", plant, {.required = true, .doc = "third-order discrete plant of paper II-C"});
+    v.list("controllers", controllers, "exactly one pole_shift controller");
+  }
+};
+
+// Defaults of the case file (t_end 120 s, controller "ps" tuned as in the YAML).
+ThirdOrderPlantCase third_order_plant_default_case();
+
+// Runs the closed loop; columns plant.y, plant.yr, plant.u (actuator output), plant.u_cmd,
+// ctrl.<id>.alpha, .a1..a_na, .b1..b_nb, .c1..c_nc, .u, .y_hat, .lambda_max, .beta, .lambda.
+// Rows at every sample t = k Ts, k = 0 .. floor(t_end / Ts). Throws std::invalid_argument.
+io::TimeSeries run_third_order_plant(const ThirdOrderPlantCase& c);
+
+}  // namespace tcsim::control
