@@ -18,6 +18,12 @@ namespace tcsim::machines {
 
 enum class Lim : std::int8_t { Free, High, Low };
 
+// settle() re-checks a mode against a consistent point, which after a root event sits on the
+// boundary itself (the root function is often exactly 0 there). It only overrides the mode the
+// root chose when the point is clearly on the other side: a "wrong" mode on the boundary would
+// have its root function start at zero, which IDA deactivates, and the next crossing is missed.
+inline double settle_margin(double limit) { return 1e-9 * (1.0 + (limit < 0 ? -limit : limit)); }
+
 struct StaticClamp {
   Lim mode = Lim::Free;
 
@@ -46,7 +52,11 @@ struct StaticClamp {
   // After a jump (timed event, re-initialisation): the mode the value of u calls for.
   bool settle(double u, double hi, double lo) {
     const Lim old = mode;
-    mode = u > hi ? Lim::High : u < lo ? Lim::Low : Lim::Free;
+    const bool above = u > hi + settle_margin(hi), below = u < lo - settle_margin(lo);
+    const bool inside = u < hi - settle_margin(hi) && u > lo + settle_margin(lo);
+    if (above) mode = Lim::High;
+    else if (below) mode = Lim::Low;
+    else if (inside) mode = Lim::Free;
     return mode != old;
   }
 };
@@ -75,10 +85,11 @@ struct NonWindup {
   }
   bool settle(double x, double d, double hi, double lo) {
     const Lim old = mode;
+    const double eh = settle_margin(hi), el = settle_margin(lo);
     if (mode == Lim::Free) {
-      if (x >= hi && d > 0) mode = Lim::High;
-      else if (x <= lo && d < 0) mode = Lim::Low;
-    } else if ((mode == Lim::High && d < 0) || (mode == Lim::Low && d > 0)) {
+      if (x >= hi - eh && d > eh) mode = Lim::High;
+      else if (x <= lo + el && d < -el) mode = Lim::Low;
+    } else if ((mode == Lim::High && d < -eh) || (mode == Lim::Low && d > el)) {
       mode = Lim::Free;
     }
     return mode != old;

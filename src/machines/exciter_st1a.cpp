@@ -139,7 +139,8 @@ bool ExciterST1A::settle_modes(double, const double* y, const double*) {
   else
     changed = va_st_.settle(s.ka_y2, p_.VAmax, p_.VAmin) || changed;
   if (p_.KLR != 0 && !ports_.ifd.empty()) {
-    const bool on = s.ifd > p_.ILR;
+    const double m = settle_margin(p_.ILR);
+    const bool on = klr_on_ ? s.ifd > p_.ILR - m : s.ifd > p_.ILR + m;
     changed = changed || on != klr_on_;
     klr_on_ = on;
   }
