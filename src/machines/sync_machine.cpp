@@ -57,9 +57,10 @@ void SyncMachine::initialise(double* y, double* yp) {
   // Air-gap flux: in steady state (ω = 1, no damper currents) ψ_a = V + (R_a + jL_l) I in
   // magnitude (ψ_ad = Im, ψ_aq = −Re in the rotor frame), so saturation is known before δ.
   const double psi_at0 = std::abs(v + cplx(m.R_a, m.L_l) * i);
-  sat_on_ = saturation_ && psi_at0 > p_.psiT1_pu;
+  // The Flat segment has ψ_at = ψT1 exactly, so from a power-flow point it is Linear or Exp.
+  sat_mode_ = saturation_ && psi_at0 > p_.psiT1_pu ? SatMode::Exp : SatMode::Linear;
   double K_sd = 1.0;
-  if (sat_on_) {
+  if (sat_mode_ == SatMode::Exp) {
     const double psi_I = p_.Asat * std::exp(p_.Bsat * (psi_at0 - p_.psiT1_pu));
     K_sd = psi_at0 / (psi_at0 + psi_I);
   }
@@ -104,21 +105,56 @@ void SyncMachine::initialise(double* y, double* yp) {
 
 double SyncMachine::psi_at(const double* y) const { return std::hypot(y[var_[psi_ad]], y[var_[psi_aq]]); }
 
-void SyncMachine::roots(double, const double* y, const double*, double* g) const {
-  g[0] = psi_at(y) - p_.psiT1_pu;
+double SyncMachine::k_flat(const double* y) const {
+  const Currents c = currents(y);
+  const double i_1d = (y[var_[psi_1d]] - y[var_[psi_ad]]) / fp_.L_1d;
+  const double i_1q = (y[var_[psi_1q]] - y[var_[psi_aq]]) / fp_.L_1q;
+  const double i_2q = (y[var_[psi_2q]] - y[var_[psi_aq]]) / fp_.L_2q;
+  return k_flat(fp_.L_adu * (-c.i_d + c.i_fd + i_1d), fp_.L_aqu * (-c.i_q + i_1q + i_2q));
 }
 
-bool SyncMachine::on_root(int, int direction, double, double*, double*) {
-  const bool before = sat_on_;
-  sat_on_ = direction > 0;
-  return sat_on_ != before;
+void SyncMachine::roots(double, const double* y, const double*, double* g) const {
+  if (sat_mode_ == SatMode::Flat) {
+    const double K = k_flat(y);
+    g[0] = K - 1.0;                                   // rising: back to Linear
+    g[1] = K - p_.psiT1_pu / (p_.psiT1_pu + p_.Asat);  // falling: on to Exp
+  } else {
+    g[0] = psi_at(y) - p_.psiT1_pu;  // Linear: rising -> Flat; Exp: falling -> Flat
+    g[1] = 1.0;
+  }
+}
+
+bool SyncMachine::on_root(int i, int direction, double, double*, double*) {
+  // Crossings in the other direction (e.g. a boundary just left at a restart) change nothing.
+  const SatMode before = sat_mode_;
+  if (sat_mode_ == SatMode::Linear && i == 0 && direction > 0) sat_mode_ = SatMode::Flat;
+  else if (sat_mode_ == SatMode::Exp && i == 0 && direction < 0) sat_mode_ = SatMode::Flat;
+  else if (sat_mode_ == SatMode::Flat && i == 0 && direction > 0) sat_mode_ = SatMode::Linear;
+  else if (sat_mode_ == SatMode::Flat && i == 1 && direction < 0) sat_mode_ = SatMode::Exp;
+  return sat_mode_ != before;
 }
 
 bool SyncMachine::settle_modes(double, const double* y, const double*) {
   if (!saturation_) return false;
-  const bool before = sat_on_;
-  sat_on_ = psi_at(y) > p_.psiT1_pu;
-  return sat_on_ != before;
+  // Only a clear violation moves the mode: right after a switch the point sits on the boundary.
+  constexpr double tol = 1e-9;
+  const SatMode before = sat_mode_;
+  const double T1 = p_.psiT1_pu;
+  switch (sat_mode_) {
+    case SatMode::Linear:
+      if (psi_at(y) > T1 * (1 + tol)) sat_mode_ = SatMode::Flat;
+      break;
+    case SatMode::Exp:
+      if (psi_at(y) < T1 * (1 - tol)) sat_mode_ = SatMode::Flat;
+      break;
+    case SatMode::Flat: {
+      const double K = k_flat(y);
+      if (K > 1 + tol) sat_mode_ = SatMode::Linear;
+      else if (K < T1 / (T1 + p_.Asat) - tol) sat_mode_ = SatMode::Exp;
+      break;
+    }
+  }
+  return sat_mode_ != before;
 }
 
 SyncMachine::Currents SyncMachine::currents(const double* y) const {

@@ -30,8 +30,14 @@
 //
 // Saturation (Kundur §3.8.2): L_ads = K_sd L_adu, K_sd = ψ_at / (ψ_at + ψ_I), ψ_at = |ψ_ad + jψ_aq|,
 // ψ_I = Asat exp(Bsat (ψ_at − ψT1)) for ψ_at > ψT1 and 0 below; K_sq = K_sd when saturate_q
-// (round rotor) else 1. The threshold is a mode switched by a root event (no branching on the
-// state inside the residual); note Kundur's characteristic jumps by Asat at ψT1.
+// (round rotor) else 1. Kundur's ψ_I jumps by Asat at ψT1, so as a function of the magnetising
+// MMF m = (L_adu i_ad, L_aqu i_aq) the flux ψ_at(|m|) is continuous but FLAT (ψ_at = ψT1) while
+// |m| − ψT1 runs from 0 to Asat. Three modes, switched by root events on continuous quantities
+// (no branching on the state inside the residual, and no chattering at the threshold):
+//   Linear: K = 1                          -> Flat   when ψ_at rises through ψT1
+//   Flat:   K chosen so that ψ_at = ψT1    -> Linear when K rises through 1,
+//                                          -> Exp    when K falls through ψT1/(ψT1 + Asat)
+//   Exp:    Kundur's exponential           -> Flat   when ψ_at falls through ψT1
 //
 // Network interface (the one place bases meet): machine-base quantities are converted with
 //   v_machine = v_bus / k_v,  i_bus = i_machine · (S_mva / S_system) / k_v,  k_v = V_kv / V_bus_kv,
@@ -81,8 +87,9 @@ class SyncMachine : public engine::Block<SyncMachine, 15, 13> {
   // A new power-flow point for the next initialise().
   void set_operating_point(std::complex<double> v_terminal, std::complex<double> s_terminal);
 
-  // Saturation threshold ψ_at = ψT1 (only with Asat > 0).
-  int num_roots() const override { return saturation_ ? 1 : 0; }
+  // Saturation mode boundaries (only with Asat > 0); see the header comment.
+  enum class SatMode { Linear, Flat, Exp };
+  int num_roots() const override { return saturation_ ? 2 : 0; }
   void roots(double t, const double* y, const double* yp, double* g) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
   bool settle_modes(double t, const double* y, const double* yp) override;
@@ -97,7 +104,8 @@ class SyncMachine : public engine::Block<SyncMachine, 15, 13> {
   const FundamentalParams& fundamental() const { return fp_; }
   const SyncMachineParams& params() const { return p_; }
   Formulation formulation() const { return form_; }
-  bool saturated() const { return sat_on_; }
+  bool saturated() const { return sat_mode_ != SatMode::Linear; }
+  SatMode sat_mode() const { return sat_mode_; }
   double efd0() const { return efd0_; }    // E_fd written at initialisation, exciter base
   double pm0() const { return pm0_; }      // P_m written at initialisation, machine base
   double delta0() const { return delta0_; }
@@ -111,10 +119,19 @@ class SyncMachine : public engine::Block<SyncMachine, 15, 13> {
   double k_v_ = 1.0;    // V_kv / V_bus_kv
   double k_i_ = 1.0;    // (S_mva / S_system) / k_v: machine-base current -> bus current
   bool saturation_ = false;  // Asat > 0
-  bool sat_on_ = false;      // mode: ψ_at > ψT1
+  SatMode sat_mode_ = SatMode::Linear;
   double efd0_ = 0, pm0_ = 0, delta0_ = 0;
 
+  // ψ_at and the Flat-mode factor K at the global state y.
   double psi_at(const double* y) const;
+  double k_flat(const double* y) const;
+  // Flat mode: the K that puts ψ_at on ψT1 for magnetising MMF (m_d, m_q).
+  template <class S>
+  S k_flat(const S& m_d, const S& m_q) const {
+    using std::sqrt;
+    if (p_.saturate_q) return p_.psiT1_pu / sqrt(m_d * m_d + m_q * m_q);
+    return sqrt(p_.psiT1_pu * p_.psiT1_pu - m_q * m_q) / sqrt(m_d * m_d);  // salient: only L_ad saturates
+  }
   // Air-gap torque and the winding currents at y (for signals).
   struct Currents {
     double i_d, i_q, i_fd, T_e;
@@ -141,16 +158,20 @@ void SyncMachine::eval(double, const S* x, const S* xp, S* f) const {
   const S i_1q = (x[psi_1q] - x[psi_aq]) / m.L_1q;  // ψ_1q = L_11q i_1q + L_aq(i_2q − i_q)          (3.132)
   const S i_2q = (x[psi_2q] - x[psi_aq]) / m.L_2q;  // ψ_2q = L_22q i_2q + L_aq(i_1q − i_q)          (3.133)
 
-  // Saturation factors (Kundur §3.8.2).
+  // Saturation factors (Kundur §3.8.2), by mode.
+  const S m_d = m.L_adu * (-i_d + i_fd + i_1d), m_q = m.L_aqu * (-i_q + i_1q + i_2q);  // unsaturated fluxes
   S K_sd = S(1.0), K_sq = S(1.0);
-  if (sat_on_) {
+  if (sat_mode_ == SatMode::Exp) {
     const S psi_at_ = sqrt(x[psi_ad] * x[psi_ad] + x[psi_aq] * x[psi_aq]);
     const S psi_I = p_.Asat * exp(p_.Bsat * (psi_at_ - p_.psiT1_pu));
     K_sd = psi_at_ / (psi_at_ + psi_I);
     if (p_.saturate_q) K_sq = K_sd;
+  } else if (sat_mode_ == SatMode::Flat) {
+    K_sd = k_flat(m_d, m_q);
+    if (p_.saturate_q) K_sq = K_sd;
   }
-  f[psi_ad] = x[psi_ad] - K_sd * m.L_adu * (-i_d + i_fd + i_1d);
-  f[psi_aq] = x[psi_aq] - K_sq * m.L_aqu * (-i_q + i_1q + i_2q);
+  f[psi_ad] = x[psi_ad] - K_sd * m_d;  // ψ_ad = L_ads i_ad
+  f[psi_aq] = x[psi_aq] - K_sq * m_q;  // ψ_aq = L_aqs i_aq
 
   // Terminal voltage in the rotor frame, machine base.
   const S sd = sin(x[delta]), cd = cos(x[delta]);
