@@ -147,6 +147,10 @@ PoleShiftController::PoleShiftController(const PoleShiftConfig& cfg)
     : cfg_(cfg), exact_(cfg.alpha_search == "exact"), rls_(cfg.rls), prbs_(static_cast<std::uint64_t>(cfg.seed)) {
   if (cfg.alpha_search != "exact" && cfg.alpha_search != "nelder_mead")
     throw std::invalid_argument("pole_shift: alpha_search must be 'exact' or 'nelder_mead'");
+  if (cfg.reference_mode == "none") ref_mode_ = 0;
+  else if (cfg.reference_mode == "servo") ref_mode_ = 1;
+  else if (cfg.reference_mode == "error") ref_mode_ = 2;
+  else throw std::invalid_argument("pole_shift: reference_mode must be 'servo', 'error' or 'none'");
   if (cfg.rls.nd != 1)
     throw std::invalid_argument("pole_shift: needs nd = 1 (eq. 17 is a one-step-ahead predictor)");
   if (cfg.rls.na > PoleShiftSolver::kMaxA || cfg.rls.nb > PoleShiftSolver::kMaxB)
@@ -164,11 +168,16 @@ void PoleShiftController::reset() {
   alpha_prev_ = std::clamp(cfg_.alpha_ss, cfg_.alpha_min, cfg_.alpha_max);
   std::fill(std::begin(yc_), std::end(yc_), 0.0);
   std::fill(std::begin(uc_), std::end(uc_), 0.0);
+  std::fill(std::begin(rc_), std::end(rc_), 0.0);
+  yr_next_prev_ = 0;
+  k_ = 0;
 }
 
 double PoleShiftController::step(double y, double y_ref_next) {
   rls_.update(y);
   shift_in(yc_, kH, y);
+  shift_in(rc_, kH, yr_next_prev_);  // y_r(t) is what the previous sample was told for t
+  yr_next_prev_ = y_ref_next;
   const int na = rls_.na(), nb = rls_.nb(), nc = rls_.nc();
   const double* th = rls_.theta().data();
   const double* a = th;
@@ -190,7 +199,8 @@ double PoleShiftController::step(double y, double y_ref_next) {
     uhi = std::min(uhi, uc_[0] + du);
   }
 
-  st_.designed = solver_.set_model(a, na, b, nb, cfg_.rcond_min);
+  const bool warm = static_cast<double>(k_++) * cfg_.Ts_s < cfg_.warmup_s - 1e-9;
+  st_.designed = !warm && solver_.set_model(a, na, b, nb, cfg_.rcond_min);
   st_.u_alpha = 0;
   if (st_.designed) {
     st_.lambda_max = max_root_abs(a_pole_poly(a, na));
@@ -201,8 +211,16 @@ double PoleShiftController::step(double y, double y_ref_next) {
     PoleShiftSolver::WVec X(solver_.size());
     const int nf = solver_.nf();
     for (int j = 0; j < nf; ++j) X[j] = -uc_[j];
-    for (int j = 0; j < na; ++j) X[nf + j] = -yc_[j];
+    for (int j = 0; j < na; ++j) X[nf + j] = -(ref_mode_ == 2 ? yc_[j] - rc_[j] : yc_[j]);
     prob_.u = solver_.control_poly(X);
+    double b_dc = 0;
+    for (int j = 0; j < nb; ++j) b_dc += b[j];
+    if (ref_mode_ == 1 && std::abs(b_dc) > 1e-6) {
+      // T(α) y_r(t+1) with T(α) = A(α)/B(1) = (1 + Σ a_k α^k)/B(1).
+      const double s = y_ref_next / b_dc;
+      prob_.u.c[0] += s;
+      for (int k = 1; k <= na; ++k) prob_.u.c[k] += s * a[k - 1];
+    }
     Poly e = b[0] * prob_.u;  // ŷ(t+1) − y_r(t+1)
     e.c[0] += p0 - y_ref_next;
     Poly reg;  // μ (α − αss)²

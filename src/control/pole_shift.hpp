@@ -13,6 +13,14 @@
 //                 quadratic penalty for leaving the feasible set;
 //      when no α satisfies the u-limits, the α whose u(α) is nearest to them is used;
 //   5. u = u(α) + dither·PRBS, clipped to the output limits (and the optional rate limit).
+// Reference. Eq. 9 is a regulator (u = −(G/F) y); y_r only enters J, which cannot move y off 0
+// when y ≈ 0 (X ≈ 0 ⇒ u(α) ≈ 0 for every α). For tracking (the §II-C plant) reference_mode
+//   "servo" (default): F u = −G y + T y_r(t+1) with T(α) = A(α)/B(1) — the standard two-degree-
+//            of-freedom pole placement; closed loop y = B T / A(αz⁻¹) y_r has unit DC gain for
+//            every α. T(α) = (1 + Σ a_k α^k)/B(1) is a polynomial of degree na, so u(α) and J keep
+//            their degrees;
+//   "error": u = −(G/F)(y − y_r), X built from the tracking error;
+//   "none":  the paper's regulator as printed (all three coincide for y_r ≡ 0, the TCSC case).
 // Everything is sized at construction; step() does no heap allocation.
 #pragma once
 
@@ -37,10 +45,12 @@ struct PoleShiftConfig {
   double u_min = -1.0, u_max = 1.0;    // output limits (and eq. 18 constraint)
   double du_max_per_s = 0.0;           // output rate limit, units/s; 0 = none
   double dither = 0.0;                 // PRBS amplitude added to u
+  double warmup_s = 0.0;               // identification only (u = dither) for this long
   long nm_max_iter = 20;
   double nm_tol = 1e-4;                // NM stops when the simplex is shorter than this
   double nm_step = 0.05;               // initial simplex edge
   bool predict_noise_terms = true;
+  std::string reference_mode = "servo";  // "servo" | "error" | "none", see above
   double rcond_min = 1e-10;            // below: design skipped, u = dither only
   long seed = 1;                       // PRBS seed; set by the case runner from simulation.seed
 
@@ -57,9 +67,11 @@ struct PoleShiftConfig {
     v.num("u_max", u_max, {.def = 1.0, .doc = "output upper limit"});
     v.num("du_max_per_s", du_max_per_s, {.def = 0.0, .min = 0, .doc = "output rate limit, units/s (0 = none)"});
     v.num("dither", dither, {.def = 0.0, .min = 0, .doc = "PRBS dither amplitude"});
+    v.num("warmup_s", warmup_s, {.def = 0.0, .min = 0, .doc = "identification-only start, u = dither"});
     v.integer("nm_max_iter", nm_max_iter, {.def = 20, .min = 1, .max = 1000, .doc = "Nelder-Mead iteration cap"});
     v.num("nm_tol", nm_tol, {.def = 1e-4, .min = 0, .min_open = true, .doc = "Nelder-Mead simplex length tolerance"});
     v.num("nm_step", nm_step, {.def = 0.05, .min = 0, .min_open = true, .doc = "Nelder-Mead initial simplex edge"});
+    v.text("reference_mode", reference_mode, {.def = std::string("servo"), .choices = {"servo", "error", "none"}, .doc = "how y_r enters the control law"});
     v.flag("predict_noise_terms", predict_noise_terms, {.def = true, .doc = "include C terms in yhat(t+1)"});
     v.num("rcond_min", rcond_min, {.def = 1e-10, .min = 0, .doc = "skip the design when M is this ill-conditioned"});
   }
@@ -115,6 +127,7 @@ class PoleShiftController {
  private:
   PoleShiftConfig cfg_;
   bool exact_;
+  int ref_mode_;  // 0 none, 1 servo, 2 error
   ExtendedRls rls_;
   PoleShiftSolver solver_;
   Prbs prbs_;
@@ -123,6 +136,9 @@ class PoleShiftController {
   double alpha_prev_;
   static constexpr int kH = PoleShiftSolver::kMaxW;
   double yc_[kH] = {}, uc_[kH] = {};  // y(t), y(t−1), ..; u(t−1), u(t−2), ..
+  double rc_[kH] = {};                // y_r(t), y_r(t−1), .. (from earlier y_ref_next)
+  double yr_next_prev_ = 0;
+  long k_ = 0;  // samples since reset
 };
 
 }  // namespace tcsim::control

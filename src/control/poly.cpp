@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <Eigen/Eigenvalues>
 #include <unsupported/Eigen/Polynomials>
 
 namespace tcsim::control {
@@ -42,20 +43,19 @@ Poly operator*(double s, const Poly& p) {
 
 namespace {
 
-template <int D>
-int roots_fixed(const Poly& p, std::complex<double>* out) {
-  Eigen::Map<const Eigen::Matrix<double, D + 1, 1>> coeffs(p.c.data());
-  Eigen::PolynomialSolver<double, D> solver(coeffs);
-  const auto& r = solver.roots();
-  for (int i = 0; i < D; ++i) out[i] = r[i];
-  return D;
-}
+// Roots as eigenvalues of the companion matrix, in storage of fixed maximum size: no heap use, and
+// one instantiation of the eigen-solver. (A fixed-size PolynomialSolver per degree took GCC tens
+// of minutes to compile at -O2.)
+using CompanionMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxFixedRootDeg, kMaxFixedRootDeg>;
 
-template <int... Ds>
-int roots_dispatch(const Poly& p, std::complex<double>* out, std::integer_sequence<int, Ds...>) {
-  int n = 0;
-  // Fold over the candidate degrees; exactly one matches p.deg (1..kMaxPolyDeg).
-  ((p.deg == Ds + 1 ? (n = roots_fixed<Ds + 1>(p, out), true) : false) || ...);
+int roots_companion(const Poly& p, std::complex<double>* out) {
+  const int n = p.deg;
+  CompanionMatrix C = CompanionMatrix::Zero(n, n);
+  for (int i = 1; i < n; ++i) C(i, i - 1) = 1.0;
+  for (int i = 0; i < n; ++i) C(i, n - 1) = -p.c[i] / p.c[n];
+  Eigen::EigenSolver<CompanionMatrix> es(C, false);
+  for (int i = 0; i < n; ++i) out[i] = es.eigenvalues()[i];
   return n;
 }
 
@@ -66,7 +66,7 @@ int poly_roots(const Poly& p_in, std::complex<double>* out) {
   p.trim();
   if (p.deg == 0) return 0;
   if (p.deg <= kMaxFixedRootDeg)
-    return roots_dispatch(p, out, std::make_integer_sequence<int, kMaxFixedRootDeg>{});
+    return roots_companion(p, out);
   // Degrees above the model orders (tests only): the dynamic solver, which allocates.
   Eigen::Map<const Eigen::VectorXd> coeffs(p.c.data(), p.deg + 1);
   Eigen::PolynomialSolver<double, Eigen::Dynamic> solver(coeffs);

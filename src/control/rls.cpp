@@ -81,8 +81,11 @@ double ExtendedRls::update_with(const Vec& psi, double y) {
   const double n1 = std::max(theta_.norm(), cfg_.n1_floor);
   beta_ = (cfg_.constrained && n2 > cfg_.beta0 * n1) ? cfg_.beta0 * n1 / n2 : 1.0;  // eq. 8
   theta_.noalias() += (beta_ * eps_) * K_;  // eq. 7
-  // Eq. 6c: P − K (PΨ)ᵀ (P symmetric), then symmetrise to stop round-off drift.
-  P_.noalias() -= K_ * Ppsi_.transpose();
+  // Eq. 6c: P − β K (PΨ)ᵀ (P symmetric), then symmetrise to stop round-off drift. The sample
+  // whose step β truncated is also only partly believed in P: without β here P collapses while
+  // θ̂ is held back (start-up, faults), the gain dies with θ̂ still wrong and the ε-regressors
+  // of the extended model then diverge. With β = 1 this is eq. 6c as printed.
+  P_.noalias() -= beta_ * K_ * Ppsi_.transpose();
   P_ *= 1.0 / lambda_;
   for (int i = 0; i < n_; ++i)
     for (int j = i + 1; j < n_; ++j) P_(i, j) = P_(j, i) = 0.5 * (P_(i, j) + P_(j, i));

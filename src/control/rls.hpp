@@ -11,7 +11,9 @@
 //   Δ = K ε,  N1 = max(‖θ̂(t−1)‖, n1_floor),  N2 = ‖Δ‖ (a-priori error, DESIGN §5)
 //   β = 1 if N2 ≤ β0 N1, else β0 N1 / N2     eq. 8, see below
 //   θ̂(t) = θ̂(t−1) + β Δ                     eq. 7
-//   P = (P − K ΨᵀP) / λ                      eq. 6c, then symmetrised and trace-bounded
+//   P = (P − β K ΨᵀP) / λ                    eq. 6c (β = 1: as printed), symmetrised, bounded
+// β also scales the covariance reduction: the paper says β(t) keeps θ̂ *and* P bounded, and a
+// truncated θ̂ step with a full P update lets the gain die while θ̂ is still wrong.
 // Eq. 8 as printed (β = β0/N2 when N2/N1 > β0) is discontinuous unless N1 = 1 and needs θ̂(t)
 // before it exists. We use θ̂(t−1) in N1 and the continuous form β0·N1/N2, which caps the step
 // at ‖Δθ‖ = β0·N1 ("no more than 10 % change per sample" for β0 = 0.10). With the default

@@ -42,6 +42,9 @@ ThirdOrderPlantCase third_order_plant_default_case() {
   ps.pole_shift.u_min = -0.55;
   ps.pole_shift.u_max = 0.55;
   ps.pole_shift.dither = 0.01;
+  ps.pole_shift.mu = 0.3;          // smaller μ lets α chatter between its bounds → bang-bang u
+  ps.pole_shift.warmup_s = 2.0;    // identify (u = dither) before closing the loop
+  ps.pole_shift.du_max_per_s = 0.8;  // the controller knows the actuator slew limit
   c.controllers.push_back(ps);
   return c;
 }
