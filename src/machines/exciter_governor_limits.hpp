@@ -18,11 +18,11 @@ namespace tcsim::machines {
 
 enum class Lim : std::int8_t { Free, High, Low };
 
-// settle() re-checks a mode against a consistent point, which after a root event sits on the
-// boundary itself (the root function is often exactly 0 there). It only overrides the mode the
-// root chose when the point is clearly on the other side: a "wrong" mode on the boundary would
-// have its root function start at zero, which IDA deactivates, and the next crossing is missed.
-inline double settle_margin(double limit) { return 1e-9 * (1.0 + (limit < 0 ? -limit : limit)); }
+// settle() re-checks a mode against the consistent point after a restart. Strict comparisons:
+// a point on the wrong side of a limit, by however little, has its root function already past
+// zero, so IDA would never report the crossing and the mode has to change here. A point exactly
+// on the boundary keeps its mode: that is where the root that just fired left it (the root
+// function is often exactly 0 there, and IDA then looks ahead along y' to arm it).
 
 struct StaticClamp {
   Lim mode = Lim::Free;
@@ -52,8 +52,7 @@ struct StaticClamp {
   // After a jump (timed event, re-initialisation): the mode the value of u calls for.
   bool settle(double u, double hi, double lo) {
     const Lim old = mode;
-    const bool above = u > hi + settle_margin(hi), below = u < lo - settle_margin(lo);
-    const bool inside = u < hi - settle_margin(hi) && u > lo + settle_margin(lo);
+    const bool above = u > hi, below = u < lo, inside = u < hi && u > lo;
     if (above) mode = Lim::High;
     else if (below) mode = Lim::Low;
     else if (inside) mode = Lim::Free;
@@ -85,11 +84,10 @@ struct NonWindup {
   }
   bool settle(double x, double d, double hi, double lo) {
     const Lim old = mode;
-    const double eh = settle_margin(hi), el = settle_margin(lo);
     if (mode == Lim::Free) {
-      if (x >= hi - eh && d > eh) mode = Lim::High;
-      else if (x <= lo + el && d < -el) mode = Lim::Low;
-    } else if ((mode == Lim::High && d < -eh) || (mode == Lim::Low && d > el)) {
+      if (x >= hi && d > 0) mode = Lim::High;
+      else if (x <= lo && d < 0) mode = Lim::Low;
+    } else if ((mode == Lim::High && d < 0) || (mode == Lim::Low && d > 0)) {
       mode = Lim::Free;
     }
     return mode != old;

@@ -139,8 +139,7 @@ bool ExciterST1A::settle_modes(double, const double* y, const double*) {
   else
     changed = va_st_.settle(s.ka_y2, p_.VAmax, p_.VAmin) || changed;
   if (p_.KLR != 0 && !ports_.ifd.empty()) {
-    const double m = settle_margin(p_.ILR);
-    const bool on = klr_on_ ? s.ifd > p_.ILR - m : s.ifd > p_.ILR + m;
+    const bool on = klr_on_ ? s.ifd >= p_.ILR : s.ifd > p_.ILR;  // the boundary keeps the mode
     changed = changed || on != klr_on_;
     klr_on_ = on;
   }

@@ -176,7 +176,12 @@ TEST(GovernorHydro, VelocityAndGateLimits) {
   // Ramp from xi0 = g0 to Gmax - VELM/r takes about (Gmax - VELM/r - g0)/rate.
   const double g0 = (kPm0 + p.At * p.qNL) / p.At;
   EXPECT_NEAR(t_hit - t1, (p.Gmax - p.VELM / p.r - g0) / rate, 0.1);
-  EXPECT_LT(run.trace.at(t2 + 0.2, r.c), p.Gmax - 1e-3);
+  // The gate order leaves Gmax the instant e falls below VELM (both limits let go together, about
+  // 19 ms after t2, a boundary case for the mode logic): 0.1 s after t2, e = -0.007 and
+  // c = e/r + xi = 0.91, with xi integrating again.
+  const double tc = t2 + 0.1;
+  EXPECT_NEAR(run.trace.at(tc, r.c), run.trace.at(tc, r.e) / p.r + run.trace.at(tc, r.xi), 1e-9);
+  EXPECT_LT(run.trace.at(tc, r.c), p.Gmax - 0.05);
   EXPECT_EQ(r.gov->gate_mode(), Lim::Free);
 }
 
