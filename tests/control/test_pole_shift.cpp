@@ -74,6 +74,9 @@ TEST(PoleShift, ExactAndNelderMeadAgreeWhereNelderMeadConverges) {
     ++total;
     if (!nm.converged) return;
     ++nm_conv;
+    // NM handles the u-limits by penalty, so it may stop just outside them; compare only where
+    // it converged to a feasible point (the exact search is the feasible minimum, see above).
+    if (!nm.feasible) return;
     max_it = std::max(max_it, nm.iterations);
     if (ex.feasible && nm.feasible) {
       EXPECT_LE(ex.J, nm.J + 1e-12 * (1 + nm.J));
