@@ -126,6 +126,25 @@ TEST(ExciterST1A, KundurNoTgrTerminalVoltageStep) {
   EXPECT_EQ(r.exc->efd_mode(), Lim::Free);
 }
 
+TEST(ExciterST1A, KundurWithTgrTerminalVoltageStep) {
+  // Kundur Example 12.6 with TGR (TB = 10, TC = 1, TA = 0): Efd/Vt = -KA (1 + sTC)/((1 + sTR)(1 + sTB)).
+  ST1AParams p = kundur_no_tgr();
+  p.TB = 10;
+  p.TC = 1;
+  Rig r(p);
+  const double dV = -0.002, t1 = 0.1;
+  r.vr->add_step(t1, dV * std::cos(0.3));
+  static_cast<Source&>(*r.sys.find_component("src.bus.B1.vi")).add_step(t1, dV * std::sin(0.3));
+  auto run = simulate(r.sys, 30.0, tight(0.01));
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  double err = 0;
+  for (size_t k = 0; k < run.trace.t.size(); ++k) {
+    const double want = kEfd0 - 200 * dV * step_response(1.0, {0.01, 10.0}, run.trace.t[k] - t1);
+    err = std::max(err, std::fabs(run.trace.y[k][r.efd] - want));
+  }
+  EXPECT_LT(err, 1e-6);  // Efd moves by 0.04 at once (transient gain 20), 0.4 in the end
+}
+
 TEST(ExciterST1A, TgrCascadeVrefAndVtSteps) {
   // Limits wide, KF = 0, TB1 = TC1 = 0: Efd/Vref = KA (1 + sTC)/((1 + sTB)(1 + sTA)),
   // Efd/Vt = -KA (1 + sTC)/((1 + sTR)(1 + sTB)(1 + sTA)).
