@@ -25,6 +25,12 @@ namespace {
 
 constexpr double kSsys = 100.0, kF = 60.0, kWs = 2 * M_PI * kF;
 
+std::string g3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
 SyncMachineParams kundur(bool saturation) {
   SyncMachineParams p;  // defaults are the two-area data
   p.S_mva = 900;
@@ -177,8 +183,8 @@ TEST(SyncMachineParams, ExactConversionRoundTrips) {
   // classical R_fd = (L_ad + L_fd)/T'd0 with L_fd from X'd = Xl + Lad Lfd/(Lad + Lfd).
   const auto f = to_fundamental(kundur(false), kF);
   const double Lad = 1.6, Lfd_cl = Lad * 0.1 / (Lad - 0.1), Rfd_cl = (Lad + Lfd_cl) / (kWs * 8.0);
-  RecordProperty("L_fd_exact", std::to_string(f.L_fd));
-  RecordProperty("R_fd_exact", std::to_string(f.R_fd));
+  RecordProperty("L_fd_exact", g3(f.L_fd));
+  RecordProperty("R_fd_exact", g3(f.R_fd));
   EXPECT_NEAR(f.L_fd / Lfd_cl, 1.0, 0.10);  // the classical approximation is off by a few percent
   EXPECT_NEAR(f.R_fd / Rfd_cl, 1.0, 0.10);
   std::printf("two-area machine: L_fd %.5f (classical %.5f), R_fd %.6f (classical %.6f), L_1d %.5f R_1d %.5f, L_1q %.5f R_1q %.5f, L_2q %.5f R_2q %.5f\n", f.L_fd, Lfd_cl, f.R_fd, Rfd_cl, f.L_1d, f.R_1d, f.L_1q, f.R_1q, f.L_2q, f.R_2q);
@@ -211,6 +217,8 @@ TEST(SyncMachine, ResidualZeroAfterInitialisation) {
       m.sys.initialise(y, yp);
       const auto rep = m.sys.residual_report(0, y.data(), yp.data());
       EXPECT_LT(rep.max_abs, 1e-8) << "saturation " << sat << "\n" << rep.str();
+      RecordProperty(std::string("init_residual_sat") + (sat ? "1" : "0") + (form == Formulation::Phasor ? "_phasor" : "_emt"),
+                     g3(rep.max_abs));
       EXPECT_EQ(m.gen->saturated(), sat);  // ψ_at ≈ 1.1 > ψT1 = 0.9: the saturated branch is exercised
       // The power flow point is reproduced at the terminal.
       std::vector<double> out(m.sys.signal_names().size());
@@ -226,6 +234,33 @@ TEST(SyncMachine, ResidualZeroAfterInitialisation) {
   a.sys.initialise(y, yp);
   b.sys.initialise(y, yp);
   EXPECT_GT(b.gen->efd0(), a.gen->efd0() * 1.02);  // 1.878 vs 1.812 at this point
+}
+
+TEST(SyncMachine, BusVoltageBaseDifferentFromRating) {
+  // A 20 kV machine on a 22 kV-base bus: v_machine = v_bus / k_v, i_bus = i_machine S/S_sys / k_v.
+  const auto p = kundur(true);
+  engine::System sys;
+  const cplx v0 = std::polar(0.95, 0.2), s0(6.0, 1.5);
+  sys.emplace<TestBus>("T", v0);
+  auto& gen = sys.emplace<SyncMachine>("G1", p,
+                                       SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF, .bus_v_kv = 22.0,
+                                                        .v_terminal = v0, .s_terminal = s0});
+  // Load the bus with exactly the generated power as a constant impedance, so F = 0 is exact.
+  sys.emplace<InfiniteBus>("load", "T", cplx(0, 0), std::norm(v0) / std::conj(s0));
+  sys.emplace<engine::HeldValue>("exc", "G1", "gen.G1.efd");
+  sys.emplace<engine::HeldValue>("gov", "G1", "gen.G1.pm");
+  sys.finalise();
+  std::vector<double> y, yp;
+  sys.initialise(y, yp);
+  EXPECT_LT(sys.residual_report(0, y.data(), yp.data()).max_abs, 1e-8);
+  std::vector<double> out(sys.signal_names().size());
+  sys.signals(0, y.data(), yp.data(), out.data());
+  EXPECT_NEAR(out[2], 600.0, 1e-7);                  // p_mw
+  EXPECT_NEAR(out[3], 150.0, 1e-7);                  // q_mvar
+  EXPECT_NEAR(out[6], 0.95 * 22.0 / 20.0, 1e-12);    // vt_pu on the machine's own base
+  // P_m = P_terminal + R_a I², all on the machine base.
+  const double i_mach = std::abs(s0) * (kSsys / p.S_mva) / (0.95 * 22.0 / 20.0);
+  EXPECT_NEAR(gen.pm0(), 600.0 / 900.0 + p.Ra_pu * i_mach * i_mach, 1e-12);
 }
 
 // ---------------------------------------------------------------- Jacobian
@@ -262,15 +297,15 @@ TEST(SyncMachine, JacobianInFlatSaturationMode) {
   // Open circuit right at ψ_at = ψT1: the power-flow point is Linear; move the field flux into
   // the flat segment (|m| between ψT1 and ψT1 + Asat) and let settle_modes pick the mode.
   auto p = kundur(true);
-  p.saturate_q = false;  // the salient-pole branch of K_flat
-  for (bool round : {true, false}) {
+  for (bool round : {true, false}) {  // both branches of K_flat (round rotor, salient pole)
     p.saturate_q = round;
     engine::System sys;
     const cplx v0(0.9, 0.0), z(1e4, 0.0);
     sys.emplace<TestBus>("T", v0);
     auto& gen = sys.emplace<SyncMachine>("G1", p,
                                          SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF,
-                                                          .v_terminal = v0 * 0.999999, .s_terminal = 1e-4});
+                                                          .v_terminal = v0 * 0.999999,  // just below ψT1: Linear
+                                                          .s_terminal = 1e-4});
     sys.emplace<InfiniteBus>("load", "T", cplx(0, 0), z);
     sys.emplace<engine::HeldValue>("exc", "G1", "gen.G1.efd");
     sys.emplace<engine::HeldValue>("gov", "G1", "gen.G1.pm");
@@ -303,6 +338,8 @@ TEST(SyncMachine, UndisturbedSmibStaysFlat) {
     dd = std::max(dd, std::fabs(d[k] - d[0]));
     dw = std::max(dw, std::fabs(w[k] - 1.0));
   }
+  RecordProperty("max_ddelta_deg", g3(dd));
+  RecordProperty("max_domega_pu", g3(dw));
   EXPECT_LT(dd, 1e-4);
   EXPECT_LT(dw, 1e-8);
 }
@@ -342,10 +379,12 @@ TEST(SyncMachine, OpenCircuitFieldStepFollowsTd0) {
     err = std::max(err, std::fabs(rise - (1 - A * std::exp(-tau / T1) - B * std::exp(-tau / T2))));
     if (t63 < 0 && rise >= 1 - std::exp(-1.0)) t63 = tau;
   }
-  EXPECT_LT(err, 2e-4);
+  RecordProperty("max_err_vs_closed_form", g3(err));
+  RecordProperty("T_kd_s", g3(Tk));
+  EXPECT_LT(err, 1e-6);  // measured 4e-8: the 1e-4 pu load is the only departure
   // The 63 % rise time is T'd0 up to the subtransient term: |t63 − T'd0| < T''d0.
   EXPECT_NEAR(t63, T1, T2) << "T_kd = " << Tk << " s, A = " << A;
-  RecordProperty("t63_s", std::to_string(t63));
+  RecordProperty("t63_s", g3(t63));
 }
 
 TEST(SyncMachine, OpenCircuitSaturationCurve) {
@@ -453,8 +492,8 @@ TEST(SyncMachine, SmallDisturbanceFrequencyMatchesClassicalEstimate) {
   const cplx Ep = v + cplx(p.Ra_pu, p.Xd_p_pu) * i;
   const double Ks = std::abs(Ep) * 1.0 * std::cos(std::arg(Ep)) / (p.Xd_p_pu + Xe);
   const double f_cl = std::sqrt(kWs * Ks / (2 * p.H_s)) / (2 * M_PI);
-  RecordProperty("f_measured_hz", std::to_string(f_meas));
-  RecordProperty("f_classical_hz", std::to_string(f_cl));
+  RecordProperty("f_measured_hz", g3(f_meas));
+  RecordProperty("f_classical_hz", g3(f_cl));
   // The linearised detailed model (the engine's own Jacobians, algebraic variables eliminated)
   // must agree with the simulation; the classical estimate differs by what it leaves out.
   const double f_eig = electromechanical_mode_hz(m.sys);
