@@ -1,1 +1,44 @@
-int main() { return 0; }
+// tcsim command line: tcsim <run|validate|powerflow> CASE [--out DIR] [--set path=value]... [--quiet]
+// Exit codes: 0 ok, 1 bad input or usage, 2 simulation failed, 3 internal error.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <exception>
+
+#include "app/run_case.hpp"
+
+using namespace tcsim::app;
+
+int main(int argc, char** argv) {
+  CLI::App cli{"tcsim: EMT and phasor simulation of FACTS damping control"};
+  cli.require_subcommand(1);
+  JobOptions opt;
+  auto add_case_options = [&](CLI::App* sub, bool with_out) {
+    sub->add_option("case", opt.case_path, "case file (YAML)")->required();
+    sub->add_option("--set", opt.overrides, "override a case value: path.to.key=value (repeatable)");
+    if (with_out) sub->add_option("--out", opt.out_dir, "output directory (default out/<case name>)");
+    sub->add_flag("-q,--quiet", opt.quiet, "print only errors");
+  };
+  auto* run = cli.add_subcommand("run", "simulate a case: timeseries.csv, summary.json, case.resolved.yaml");
+  add_case_options(run, true);
+  auto* validate = cli.add_subcommand("validate", "check a case file without running it");
+  add_case_options(validate, false);
+  auto* pf = cli.add_subcommand("powerflow", "solve the power flow: buses.csv, branches.csv");
+  add_case_options(pf, true);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? kOk : kBadInput;
+  }
+  try {
+    if (*run) return run_job(opt);
+    if (*validate) return validate_job(opt);
+    if (*pf) return powerflow_job(opt);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "internal error: {}\n", e.what());
+    return kInternalError;
+  }
+  return kBadInput;
+}

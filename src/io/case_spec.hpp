@@ -8,6 +8,10 @@
 #include <vector>
 
 #include "io/fields.hpp"
+#include "machines/exciter_st1a_params.hpp"
+#include "machines/governor_hydro_params.hpp"
+#include "machines/governor_steam_params.hpp"
+#include "machines/sync_machine_params.hpp"
 
 namespace tcsim::io {
 
@@ -139,6 +143,12 @@ struct GeneratorSpec {
   bool slack = false;        // angle reference and balancing machine
   double angle_deg = 0.0;    // slack angle
   double q_min_mvar = -1e9, q_max_mvar = 1e9;
+  // Dynamics. No exciter: constant field voltage (manual excitation); no governor: constant
+  // mechanical power.
+  std::optional<machines::SyncMachineParams> machine;
+  std::optional<machines::ST1AParams> exciter_st1a;
+  std::optional<machines::SteamGovParams> governor_steam;
+  std::optional<machines::HygovParams> governor_hydro;
   SourceLoc where;
   template <class V> void fields(V& v) {
     v.loc(where);
@@ -150,6 +160,10 @@ struct GeneratorSpec {
     v.num("angle_deg", angle_deg, {.def = 0.0, .min = -360, .max = 360, .doc = "slack voltage angle"});
     v.num("q_min_mvar", q_min_mvar, {.def = -1e9, .doc = "reactive lower limit (power flow)"});
     v.num("q_max_mvar", q_max_mvar, {.def = 1e9, .doc = "reactive upper limit (power flow)"});
+    v.optional("machine", machine, "7th-order synchronous machine (needed for dynamic runs)");
+    v.optional("exciter_st1a", exciter_st1a, "IEEE ST1A exciter; absent = constant field voltage");
+    v.optional("governor_steam", governor_steam, "GE mechanical-hydraulic governor + IEEE type 2 reheat turbine");
+    v.optional("governor_hydro", governor_hydro, "HYGOV hydro governor and turbine; absent = constant Pm");
   }
 };
 

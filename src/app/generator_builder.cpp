@@ -1,0 +1,85 @@
+#include "app/generator_builder.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "engine/held_value.hpp"
+#include "io/input_error.hpp"
+#include "machines/exciter_st1a.hpp"
+#include "machines/governor_hydro.hpp"
+#include "machines/governor_steam.hpp"
+#include "machines/sync_machine.hpp"
+
+namespace tcsim::app {
+
+namespace {
+
+[[noreturn]] void bad(const io::GeneratorSpec& g, const std::string& block, const std::string& what) {
+  io::SourceLoc at = g.where;
+  if (!block.empty()) at.path += "." + block;
+  throw io::InputError({at.str() + ": " + what});
+}
+
+// Model constructors reject inconsistent data with std::invalid_argument; the user needs the
+// location of the block that holds it.
+template <class F>
+auto checked(const io::GeneratorSpec& g, const char* block, F&& make) {
+  try {
+    return make();
+  } catch (const std::invalid_argument& e) {
+    bad(g, block, e.what());
+  }
+}
+
+}  // namespace
+
+GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& net,
+                                 const grid::PowerFlowResult& pf, engine::System& sys) {
+  GeneratorControls controls;
+  for (size_t k = 0; k < spec.generators.size(); ++k) {
+    const io::GeneratorSpec& g = spec.generators[k];
+    if (!g.machine) bad(g, "machine", "a dynamic run needs a machine model for every generator");
+    if (g.governor_steam && g.governor_hydro)
+      bad(g, "governor_hydro", "give one governor: governor_steam or governor_hydro, not both");
+    const int b = net.bus(g.bus);
+    const auto& pg = pf.generators[k];  // same order as the case's generator list
+    machines::SyncMachineSetup setup;
+    setup.bus = g.bus;
+    setup.s_system_mva = net.s_base_mva;
+    setup.f_hz = net.f_hz;
+    setup.bus_v_kv = net.buses[b].v_base_kv;
+    setup.formulation = machines::Formulation::Phasor;
+    setup.v_terminal = pf.v[b];
+    setup.s_terminal = {pg.p_mw / net.s_base_mva, pg.q_mvar / net.s_base_mva};
+    sys.add(checked(g, "machine", [&] { return std::make_unique<machines::SyncMachine>(g.id, *g.machine, setup); }));
+
+    const std::string efd = "gen." + g.id + ".efd", pm = "gen." + g.id + ".pm";
+    if (g.exciter_st1a) {
+      auto* ex = static_cast<machines::ExciterST1A*>(&sys.add(checked(g, "exciter_st1a", [&] {
+        return std::make_unique<machines::ExciterST1A>(g.id, g.bus, *g.exciter_st1a);
+      })));
+      controls.set(g.id, true, [ex](double t, double d) { ex->add_vref_step(t, d); });
+    } else {
+      auto& held = sys.emplace<engine::HeldValue>("exciter", g.id, efd);
+      controls.set(g.id, true, [&held](double t, double d) { held.add_step(t, d); });
+    }
+    if (g.governor_steam) {
+      auto* gov = static_cast<machines::GovernorSteam*>(&sys.add(checked(g, "governor_steam", [&] {
+        return std::make_unique<machines::GovernorSteam>(g.id, *g.governor_steam);
+      })));
+      controls.set(g.id, false, [gov](double t, double d) { gov->add_pref_step(t, d); });
+    } else if (g.governor_hydro) {
+      auto* gov = static_cast<machines::GovernorHydro*>(&sys.add(checked(g, "governor_hydro", [&] {
+        return std::make_unique<machines::GovernorHydro>(g.id, *g.governor_hydro);
+      })));
+      controls.set(g.id, false, [gov](double t, double d) { gov->add_pref_step(t, d); });
+    } else {
+      auto& held = sys.emplace<engine::HeldValue>("governor", g.id, pm);
+      controls.set(g.id, false, [&held](double t, double d) { held.add_step(t, d); });
+    }
+  }
+  return controls;
+}
+
+}  // namespace tcsim::app

@@ -1,0 +1,37 @@
+// Generators: machine, exciter and governor components for each generator of the case, each
+// initialised from the power flow; missing controls become held set-points.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+
+#include "engine/system.hpp"
+#include "grid/network.hpp"
+#include "grid/power_flow.hpp"
+#include "io/case_spec.hpp"
+
+namespace tcsim::app {
+
+// Where Vref/Pref steps of each generator go.
+class GeneratorControls {
+ public:
+  using StepFn = std::function<void(double t, double delta_pu)>;
+  void set(const std::string& gen, bool vref, StepFn fn) { (vref ? vref_ : pref_)[gen] = std::move(fn); }
+  // False if the generator has nothing to step.
+  bool add_step(const std::string& gen, bool vref, double t, double delta_pu) {
+    auto& m = vref ? vref_ : pref_;
+    auto it = m.find(gen);
+    if (it == m.end()) return false;
+    it->second(t, delta_pu);
+    return true;
+  }
+
+ private:
+  std::map<std::string, StepFn> vref_, pref_;
+};
+
+GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& net,
+                                 const grid::PowerFlowResult& pf, engine::System& sys);
+
+}  // namespace tcsim::app

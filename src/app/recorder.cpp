@@ -1,0 +1,57 @@
+#include "app/recorder.hpp"
+
+#include <fmt/format.h>
+#include <fnmatch.h>
+
+#include <stdexcept>
+
+namespace tcsim::app {
+
+const std::vector<std::string>& default_signal_patterns() {
+  static const std::vector<std::string> p = {"gen.*.delta_deg", "gen.*.omega_pu", "gen.*.p_mw",
+                                             "line.*.p_mw",     "bus.*.v_pu",     "ctrl.*"};
+  return p;
+}
+
+Recorder::Recorder(const engine::System& system, const std::vector<std::string>& patterns)
+    : sys_(system), all_(system.signal_names().size()) {
+  const auto& names = system.signal_names();
+  const bool defaults = patterns.empty();
+  const auto& pats = defaults ? default_signal_patterns() : patterns;
+  std::vector<bool> taken(names.size(), false);
+  for (const auto& p : pats) {
+    bool any = false;
+    for (size_t j = 0; j < names.size(); ++j)
+      if (fnmatch(p.c_str(), names[j].c_str(), 0) == 0) {
+        any = true;
+        if (!taken[j]) {
+          taken[j] = true;
+          pick_.push_back(static_cast<int>(j));
+        }
+      }
+    if (!any && !defaults) {
+      // Suggest signals sharing the pattern's first two name parts.
+      const std::string head = p.substr(0, p.find('.', p.find('.') + 1));
+      std::string near;
+      int shown = 0;
+      for (const auto& n : names)
+        if (n.rfind(head, 0) == 0 && shown++ < 6) near += (near.empty() ? "" : ", ") + n;
+      throw std::invalid_argument(fmt::format("record.signals: '{}' matches no signal{}", p,
+                                              near.empty() ? "" : " (available: " + near + ")"));
+    }
+  }
+  for (int j : pick_) ts_.names.push_back(names[j]);
+}
+
+engine::Observer Recorder::observer() {
+  engine::Observer o;
+  o.record = [this](double t, const double* y, const double* yp) {
+    sys_.signals(t, y, yp, all_.data());
+    std::vector<double> row(pick_.size());
+    for (size_t k = 0; k < pick_.size(); ++k) row[k] = all_[pick_[k]];
+    ts_.add_row(t, std::move(row));
+  };
+  return o;
+}
+
+}  // namespace tcsim::app

@@ -1,0 +1,233 @@
+#include "app/run_case.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/model_builder.hpp"
+#include "app/recorder.hpp"
+#include "engine/simulator.hpp"
+#include "grid/power_flow.hpp"
+#include "io/case_loader.hpp"
+#include "io/timeseries.hpp"
+
+namespace tcsim::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string json_string(const std::string& s) {
+  std::string r = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': r += "\\\""; break;
+      case '\\': r += "\\\\"; break;
+      case '\n': r += "\\n"; break;
+      case '\t': r += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) r += fmt::format("\\u{:04x}", static_cast<int>(c));
+        else r += c;
+    }
+  }
+  return r + "\"";
+}
+
+std::string default_out_dir(const io::CaseSpec& spec, const std::string& case_path) {
+  const std::string stem = spec.name.empty() ? fs::path(case_path).stem().string() : spec.name;
+  return (fs::path("out") / stem).string();
+}
+
+void print_errors(const std::vector<std::string>& lines) {
+  for (const auto& l : lines) fmt::print(stderr, "error: {}\n", l);
+}
+
+// Loads and validates; on bad input prints one line per problem and returns nullopt.
+std::optional<io::CaseSpec> load(const JobOptions& o) {
+  try {
+    return io::load_case(o.case_path, o.overrides);
+  } catch (const io::InputError& e) {
+    print_errors(e.messages());
+  }
+  return std::nullopt;
+}
+
+// A progress bar on stderr, only for a terminal and only once a run has taken a second.
+class Progress {
+ public:
+  Progress(double t0, double t1, bool enabled) : t0_(t0), t1_(t1), on_(enabled && isatty(2)) {}
+  void update(double t) {
+    if (!on_) return;
+    const auto now = Clock::now();
+    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double f = std::clamp((t - t0_) / (t1_ - t0_), 0.0, 1.0);
+    const int n = static_cast<int>(f * 30);
+    fmt::print(stderr, "\r[{}{}] {:3.0f}%  t = {:.3f} s", std::string(n, '#'), std::string(30 - n, ' '),
+               100 * f, t);
+    shown_ = true;
+  }
+  ~Progress() {
+    if (shown_) fmt::print(stderr, "\r{}\r", std::string(60, ' '));
+  }
+
+ private:
+  double t0_, t1_;
+  bool on_, shown_ = false;
+  Clock::time_point start_ = Clock::now(), last_ = start_;
+};
+
+std::string summary_json(const io::CaseSpec& spec, const engine::RunResult& r, double wall_s,
+                         size_t n_signals, size_t n_rows) {
+  const auto& s = r.stats;
+  const double simulated = r.t_reached;
+  return fmt::format(
+      "{{\n"
+      "  \"status\": \"{}\",\n"
+      "  \"case\": {},\n"
+      "  \"formulation\": \"{}\",\n"
+      "  \"t_end\": {},\n"
+      "  \"t_reached\": {:.9g},\n"
+      "  \"wall_s\": {:.6f},\n"
+      "  \"real_time_factor\": {:.6g},\n"
+      "  \"steps\": {},\n"
+      "  \"residual_evals\": {},\n"
+      "  \"jacobian_evals\": {},\n"
+      "  \"nonlinear_iters\": {},\n"
+      "  \"error_test_fails\": {},\n"
+      "  \"nonlinear_conv_fails\": {},\n"
+      "  \"events\": {{\"timed\": {}, \"root\": {}, \"reinits\": {}}},\n"
+      "  \"signals\": {},\n"
+      "  \"rows\": {},\n"
+      "  \"message\": {}\n"
+      "}}\n",
+      r.ok ? "ok" : "failed", json_string(spec.name), spec.simulation.formulation, spec.simulation.t_end,
+      simulated, wall_s, wall_s > 0 ? simulated / wall_s : 0.0, s.steps, s.residual_evals, s.jacobian_evals,
+      s.nonlinear_iters, s.error_test_fails, s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits,
+      n_signals, n_rows, json_string(r.message));
+}
+
+// Residuals above this after the models' own initialisation mean a model's back-solve is wrong:
+// refuse to run rather than let IDACalcIC silently move the operating point.
+constexpr double kInitTolerance = 1e-8;
+
+}  // namespace
+
+int validate_job(const JobOptions& o) {
+  auto spec = load(o);
+  if (!spec) return kBadInput;
+  try {
+    auto net = grid::build_network(*spec);
+    fmt::print("{}: ok ({} buses, {} branches, {} generators, {} loads, {} disturbances)\n", o.case_path,
+               net.buses.size(), net.branches.size(), net.generators.size(), net.loads.size(),
+               spec->disturbances.size());
+  } catch (const grid::NetworkError& e) {
+    print_errors({e.what()});
+    return kBadInput;
+  }
+  return kOk;
+}
+
+int powerflow_job(const JobOptions& o) {
+  auto spec = load(o);
+  if (!spec) return kBadInput;
+  grid::Network net;
+  try {
+    net = grid::build_network(*spec);
+  } catch (const grid::NetworkError& e) {
+    print_errors({e.what()});
+    return kBadInput;
+  }
+  grid::PowerFlowResult pf;
+  try {
+    pf = grid::solve_power_flow(net);
+  } catch (const grid::PowerFlowError& e) {
+    fmt::print(stderr, "error: {}: power flow: {}\n", o.case_path, e.what());
+    return kSimulationFailed;
+  }
+  const std::string out = o.out_dir.empty() ? default_out_dir(*spec, o.case_path) : o.out_dir;
+  fs::create_directories(out);
+  grid::write_power_flow_csv(pf, out);
+  if (!o.quiet) {
+    fmt::print("{}", grid::format_power_flow(pf));
+    fmt::print("wrote {}/buses.csv and {}/branches.csv\n", out, out);
+  }
+  return kOk;
+}
+
+int run_job(const JobOptions& o) {
+  auto spec = load(o);
+  if (!spec) return kBadInput;
+  Model model;
+  try {
+    model = build_model(*spec);
+  } catch (const io::InputError& e) {
+    print_errors(e.messages());
+    return kBadInput;
+  } catch (const grid::NetworkError& e) {
+    print_errors({e.what()});
+    return kBadInput;
+  } catch (const grid::PowerFlowError& e) {
+    fmt::print(stderr, "error: {}: power flow: {}\n", o.case_path, e.what());
+    return kSimulationFailed;
+  }
+  engine::System& sys = *model.system;
+  const auto init = sys.residual_report(0.0, model.y0.data(), model.yp0.data(), 5);
+  if (init.max_abs > kInitTolerance) {
+    fmt::print(stderr, "error: {}: initialisation is not consistent (max |F| = {:.3e}); worst equations:\n{}\n",
+               o.case_path, init.max_abs, init.str(5));
+    return kSimulationFailed;
+  }
+
+  std::unique_ptr<Recorder> rec;
+  try {
+    rec = std::make_unique<Recorder>(sys, spec->record.signals);
+  } catch (const std::invalid_argument& e) {
+    print_errors({fmt::format("{}: {}", o.case_path, e.what())});
+    return kBadInput;
+  }
+
+  const auto& sim_spec = spec->simulation;
+  engine::SolverOptions opt;
+  opt.rtol = sim_spec.rtol;
+  opt.atol = sim_spec.atol;
+  opt.max_step = sim_spec.max_step;
+  opt.record_dt = spec->record.dt;
+  engine::Simulator sim(sys, opt);
+  engine::Observer obs = rec->observer();
+  Progress progress(0.0, sim_spec.t_end, !o.quiet);
+  obs.progress = [&](double t) { progress.update(t); };
+
+  const auto start = Clock::now();
+  engine::RunResult res = sim.run(0.0, sim_spec.t_end, model.y0, model.yp0, obs);
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+
+  const std::string out = o.out_dir.empty() ? default_out_dir(*spec, o.case_path) : o.out_dir;
+  try {
+    fs::create_directories(out);
+    io::write_csv(rec->series(), out + "/timeseries.csv");
+    io::write_file_atomic(out + "/case.resolved.yaml", spec->resolved_yaml);
+    io::write_file_atomic(out + "/summary.json",
+                          summary_json(*spec, res, wall, rec->series().names.size(), rec->series().t.size()));
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: writing results to {}: {}\n", out, e.what());
+    return kInternalError;
+  }
+  if (!res.ok) {
+    fmt::print(stderr, "error: {}: simulation failed: {}\nresults up to t = {:.6f} s are in {}\n", o.case_path,
+               res.message, res.t_reached, out);
+    return kSimulationFailed;
+  }
+  if (!o.quiet)
+    fmt::print("{}: {} formulation, t_end = {} s, {} steps, wall {:.3f} s, {:.1f}x real time -> {}\n",
+               spec->name.empty() ? o.case_path : spec->name, sim_spec.formulation, sim_spec.t_end,
+               res.stats.steps, wall, wall > 0 ? res.t_reached / wall : 0.0, out);
+  return kOk;
+}
+
+}  // namespace tcsim::app

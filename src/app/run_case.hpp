@@ -1,0 +1,23 @@
+// The CLI's jobs as functions (so tests can call them without a process): each returns the exit
+// code the CLI documents: 0 ok, 1 bad input or usage, 2 simulation failed, 3 internal error.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tcsim::app {
+
+enum ExitCode { kOk = 0, kBadInput = 1, kSimulationFailed = 2, kInternalError = 3 };
+
+struct JobOptions {
+  std::string case_path;
+  std::vector<std::string> overrides;  // --set path=value
+  std::string out_dir;                 // empty = default per job
+  bool quiet = false;
+};
+
+int run_job(const JobOptions& o);        // tcsim run
+int validate_job(const JobOptions& o);   // tcsim validate
+int powerflow_job(const JobOptions& o);  // tcsim powerflow
+
+}  // namespace tcsim::app

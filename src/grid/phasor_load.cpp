@@ -1,0 +1,86 @@
+#include "grid/phasor_load.hpp"
+
+#include <cmath>
+
+#include "grid/phasor_bus.hpp"
+
+namespace tcsim::grid {
+
+PhasorLoad::PhasorLoad(std::string id, std::string bus, std::complex<double> s0_pu, double v0_pu,
+                       const io::ZipSpec& p_model, const io::ZipSpec& q_model, double v_threshold_pu,
+                       double s_base_mva)
+    : Block(std::move(id)), bus_(std::move(bus)), p0_(s0_pu.real()), q0_(s0_pu.imag()), v0_(v0_pu),
+      pm_(p_model), qm_(q_model), vth_(v_threshold_pu), s_base_(s_base_mva) {
+  // Fractions are normalised so that P(V0) = P0 whatever the user's z + i + p sums to.
+  for (io::ZipSpec* m : {&pm_, &qm_}) {
+    const double sum = m->z + m->i + m->p;
+    if (sum > 0) {
+      m->z /= sum;
+      m->i /= sum;
+      m->p /= sum;
+    } else {
+      m->p = 1;
+    }
+  }
+}
+
+void PhasorLoad::connect(const engine::Layout& l) {
+  var_[0] = l.require(bus_vr(bus_), name());
+  var_[1] = l.require(bus_vi(bus_), name());
+  eq_ = var_;
+}
+
+void PhasorLoad::initialise(double* y, double*) {
+  low_voltage_ = std::hypot(y[var_[0]], y[var_[1]]) < vth_;
+}
+
+double PhasorLoad::next_event_time(double t) const {
+  double next = engine::kNever;
+  for (const auto& s : steps_)
+    if (s.t > t && s.t < next) next = s.t;
+  return next;
+}
+
+bool PhasorLoad::on_time_event(double t, double*, double*) {
+  bool changed = false;
+  for (const auto& s : steps_)
+    if (s.t == t) {
+      p0_ += s.dp;
+      q0_ += s.dq;
+      changed = true;
+    }
+  return changed;
+}
+
+void PhasorLoad::roots(double, const double* y, const double*, double* g) const {
+  g[0] = std::hypot(y[var_[0]], y[var_[1]]) - vth_;
+}
+
+bool PhasorLoad::on_root(int, int direction, double, double*, double*) {
+  const bool low = direction < 0;
+  const bool changed = low != low_voltage_;
+  low_voltage_ = low;
+  return changed;
+}
+
+bool PhasorLoad::settle_modes(double, const double* y, const double*) {
+  const bool low = std::hypot(y[var_[0]], y[var_[1]]) < vth_;
+  const bool changed = low != low_voltage_;
+  low_voltage_ = low;
+  return changed;
+}
+
+void PhasorLoad::signal_names(std::vector<std::string>& names) const {
+  names.push_back(name() + ".p_mw");
+  names.push_back(name() + ".q_mvar");
+}
+
+void PhasorLoad::signals(double t, const double* y, const double* yp, double* out) const {
+  double x[2] = {y[var_[0]], y[var_[1]]}, f[2] = {0, 0};
+  eval(t, x, yp, f);
+  // S = V conj(I)
+  out[0] = (x[0] * f[0] + x[1] * f[1]) * s_base_;
+  out[1] = (x[1] * f[0] - x[0] * f[1]) * s_base_;
+}
+
+}  // namespace tcsim::grid

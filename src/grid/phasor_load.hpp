@@ -1,0 +1,77 @@
+// ZIP load in the phasor network. Per P and per Q, fractions z, i, p of the power-flow value are
+// constant impedance, constant current and constant power:
+//   P(V) = P0 [ z (V/V0)^2 + i (V/V0) + p ],   likewise Q(V),
+// with V0 the power-flow voltage. Below v_threshold the current and power parts turn into
+// constant impedance (their value at the threshold times (V/Vth)^2): a constant-power load cannot
+// draw finite current at zero voltage, and the switch keeps a close-in fault solvable. The switch
+// is a mode changed by a root event on |V| - Vth, not a min() in the residual.
+// Load steps and rejection scale P0 and Q0 at commanded instants.
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "engine/block.hpp"
+#include "io/case_spec.hpp"
+
+namespace tcsim::grid {
+
+class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
+ public:
+  PhasorLoad(std::string id, std::string bus, std::complex<double> s0_pu, double v0_pu,
+             const io::ZipSpec& p_model, const io::ZipSpec& q_model, double v_threshold_pu,
+             double s_base_mva);
+  std::string kind() const override { return "load"; }
+  void declare(engine::Layout&) override {}
+  void connect(const engine::Layout& l) override;
+  void initialise(double* y, double* yp) override;
+
+  // At t, P0 and Q0 change by dp_pu, dq_pu (system base): a step, or -P0 for a rejection.
+  void add_step(double t, double dp_pu, double dq_pu) { steps_.push_back({t, dp_pu, dq_pu}); }
+  double next_event_time(double t) const override;
+  bool on_time_event(double t, double* y, double* yp) override;
+
+  int num_roots() const override { return 1; }
+  void roots(double t, const double* y, const double* yp, double* g) const override;
+  bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  bool settle_modes(double t, const double* y, const double* yp) override;
+
+  template <class S>
+  void eval(double, const S* x, const S*, S* f) const {
+    const S v2 = x[0] * x[0] + x[1] * x[1];
+    const S v = sqrt_(v2);
+    const S P = p0_ * zip(pm_, v, v2), Q = q0_ * zip(qm_, v, v2);
+    // I = conj(S / V) = (P - jQ) V / |V|^2
+    f[0] = (P * x[0] + Q * x[1]) / v2;
+    f[1] = (P * x[1] - Q * x[0]) / v2;
+  }
+
+  void signal_names(std::vector<std::string>& names) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override;
+
+ private:
+  template <class S>
+  static S sqrt_(const S& s) {
+    using std::sqrt;
+    return sqrt(s);
+  }
+  // Voltage factor of one ZIP characteristic; in low-voltage mode the I and P parts are constant
+  // impedance from the threshold down.
+  template <class S>
+  S zip(const io::ZipSpec& m, const S& v, const S& v2) const {
+    if (low_voltage_) return m.z * v2 / (v0_ * v0_) + (m.i * vth_ / v0_ + m.p) * v2 / (vth_ * vth_);
+    return m.z * v2 / (v0_ * v0_) + m.i * v / v0_ + m.p;
+  }
+  struct Step {
+    double t, dp, dq;
+  };
+  std::string bus_;
+  double p0_, q0_, v0_;
+  io::ZipSpec pm_, qm_;
+  double vth_;
+  double s_base_;
+  bool low_voltage_ = false;
+  std::vector<Step> steps_;
+};
+
+}  // namespace tcsim::grid

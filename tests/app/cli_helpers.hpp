@@ -1,0 +1,49 @@
+// Running the tcsim binary from tests: exit code and captured stdout/stderr.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace tcsim::test {
+
+struct CliResult {
+  int code = -1;
+  std::string out, err;
+};
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs `tcsim ARGS` from the source directory (so case paths are repo-relative).
+inline CliResult tcsim(const std::string& args) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = fs::temp_directory_path() / ("tcsim_cli_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+  const std::string o = (tmp / "out.txt").string(), e = (tmp / "err.txt").string();
+  const std::string cmd = std::string("cd ") + TCSIM_SOURCE_DIR + " && " + TCSIM_BIN + " " + args + " >" + o +
+                          " 2>" + e + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(o);
+  r.err = slurp(e);
+  return r;
+}
+
+inline std::string fresh_dir(const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::path(TCSIM_BINARY_DIR) / "test_out" / name;
+  fs::remove_all(d);
+  return d.string();
+}
+
+}  // namespace tcsim::test

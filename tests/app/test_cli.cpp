@@ -1,0 +1,78 @@
+// End-to-end: the tcsim binary on real case files, checking outputs and exit codes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cli_helpers.hpp"
+#include "io/timeseries.hpp"
+
+using namespace tcsim::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+std::string write_case(const std::string& dir, const std::string& name, const std::string& text) {
+  fs::create_directories(dir);
+  const std::string p = dir + "/" + name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+}  // namespace
+
+TEST(Cli, PowerflowWritesBusAndBranchTables) {
+  const std::string out = fresh_dir("pf_kundur");
+  auto r = tcsim("powerflow cases/kundur_two_area/network.yaml --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string buses = slurp(out + "/buses.csv");
+  EXPECT_EQ(buses.substr(0, buses.find('\n')), "bus,v_pu,angle_deg,p_gen_mw,q_gen_mvar,p_load_mw,q_load_mvar");
+  EXPECT_EQ(count_lines(buses), 12);  // header + 11 buses
+  const std::string br = slurp(out + "/branches.csv");
+  EXPECT_EQ(br.substr(0, br.find('\n')), "id,from,to,p_from_mw,q_from_mvar,p_to_mw,q_to_mvar");
+  EXPECT_FALSE(fs::exists(out + "/buses.csv.tmp"));
+}
+
+TEST(Cli, ValidateAcceptsShippedCases) {
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(TCSIM_SOURCE_DIR) / "cases")) {
+    if (e.path().extension() != ".yaml") continue;
+    const std::string rel = fs::relative(e.path(), TCSIM_SOURCE_DIR).string();
+    auto r = tcsim("validate " + rel);
+    EXPECT_EQ(r.code, 0) << rel << ": " << r.err;
+  }
+}
+
+TEST(Cli, BadInputGivesOneLineAndExitOne) {
+  const std::string dir = fresh_dir("bad_input");
+  const std::string p = write_case(dir, "typo.yaml",
+                                   "extends: " + std::string(TCSIM_SOURCE_DIR) +
+                                       "/cases/kundur_two_area/network.yaml\n"
+                                       "simulation:\n  t_edn: 5\n");
+  auto r = tcsim("run " + p + " --out " + dir + "/out");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("typo.yaml:3:3: simulation.t_edn:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("t_end"), std::string::npos) << r.err;  // did-you-mean
+  EXPECT_FALSE(fs::exists(dir + "/out"));  // nothing half-written
+}
+
+TEST(Cli, MissingFileAndBadOverride) {
+  auto r = tcsim("validate cases/does_not_exist.yaml");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("does_not_exist.yaml"), std::string::npos) << r.err;
+  r = tcsim("validate cases/kundur_two_area/network.yaml --set simulation.t_end=-3");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("simulation.t_end"), std::string::npos) << r.err;
+}
+
+TEST(Cli, UsageErrorsExitOne) {
+  EXPECT_EQ(tcsim("").code, 1);
+  EXPECT_EQ(tcsim("frobnicate x.yaml").code, 1);
+  EXPECT_EQ(tcsim("run").code, 1);
+  EXPECT_EQ(tcsim("--help").code, 0);
+}
