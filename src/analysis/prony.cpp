@@ -110,18 +110,21 @@ PronyResult prony(const std::vector<double>& xs, double dt, const PronyOptions& 
   PronyResult res;
   res.t0 = t0;
   res.dt = dt;
-  int L = opt.prediction_order > 0 ? opt.prediction_order : std::min(N / 3, 100);
+  const bool lp = opt.method == PronyMethod::LinearPrediction;
+  int L = opt.prediction_order > 0 ? opt.prediction_order
+          : lp                     ? std::min(std::max(N / 10, 2 * opt.max_order), N / 3)
+                                   : std::min(N / 3, 100);
   L = std::max(L, opt.order + 1);
   if (N - L < std::max(L / 2, opt.order) || L < 2)
     throw std::invalid_argument(fmt::format("prony: {} samples are too few for prediction order {}", N, L));
   res.prediction_order = L;
 
-  // Forward linear prediction x[L + r] = Σ_j a_j x[L + r - j], r = 0..N-L-1 (Hauer 1990 eq. 6).
+  // Data matrix: forward linear prediction x[L + r] = Σ_j a_j x[L + r - j], r = 0..N-L-1
+  // (Hauer 1990 eq. 6), or for the pencil the Hankel matrix [x_{r} ... x_{r+L}].
   const int R = N - L;
-  Eigen::MatrixXd D(R, L);
+  Eigen::MatrixXd D(R, lp ? L : L + 1);
   for (int r = 0; r < R; ++r)
-    for (int j = 0; j < L; ++j) D(r, j) = x[L + r - 1 - j];
-  const Eigen::VectorXd d = x.segment(L, R);
+    for (int j = 0; j < D.cols(); ++j) D(r, j) = lp ? x[L + r - 1 - j] : x[r + j];
   Eigen::BDCSVD<Eigen::MatrixXd> svd(D, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd sv = svd.singularValues();
   res.singular_values.assign(sv.data(), sv.data() + sv.size());
@@ -144,18 +147,31 @@ PronyResult prony(const std::vector<double>& xs, double dt, const PronyOptions& 
   }
   M = std::min(M, L);
 
-  // Rank-M least-squares solution a = V_M Σ_M^-1 U_M^T d.
-  const Eigen::VectorXd a = svd.matrixV().leftCols(M) *
-                            (svd.matrixU().leftCols(M).transpose() * d).cwiseQuotient(sv.head(M));
-  // Roots of z^L - a_1 z^{L-1} - ... - a_L as eigenvalues of the companion matrix; the real
-  // EigenSolver returns complex roots in exactly conjugate pairs.
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(L, L);
-  C.row(0) = a.transpose();
-  for (int i = 1; i < L; ++i) C(i, i - 1) = 1.0;
-  const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues();
+  Eigen::VectorXcd z;
+  if (lp) {
+    // Rank-M least-squares solution a = V_M Σ_M^-1 U_M^T d.
+    const Eigen::VectorXd d = x.segment(L, R);
+    const Eigen::VectorXd a = svd.matrixV().leftCols(M) *
+                              (svd.matrixU().leftCols(M).transpose() * d).cwiseQuotient(sv.head(M));
+    // Roots of z^L - a_1 z^{L-1} - ... - a_L as eigenvalues of the companion matrix; the real
+    // EigenSolver returns complex roots in exactly conjugate pairs.
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(L, L);
+    C.row(0) = a.transpose();
+    for (int i = 1; i < L; ++i) C(i, i - 1) = 1.0;
+    z = Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues();
+  } else {
+    // The row space of the Hankel matrix is spanned by [1, z_i, ..., z_i^L]; with V_M a basis of
+    // it, V_M minus its last row times T^-1 diag(z) T is V_M minus its first row, so z are the
+    // eigenvalues of pinv(V_M[0:L)) V_M[1:L] (M x M: no extraneous roots to discard).
+    const Eigen::MatrixXd V = svd.matrixV().leftCols(M);
+    const Eigen::MatrixXd V1 = V.topRows(L), V2 = V.bottomRows(L);
+    const Eigen::MatrixXd P = V1.completeOrthogonalDecomposition().solve(V2);
+    z = Eigen::EigenSolver<Eigen::MatrixXd>(P, false).eigenvalues();
+  }
+  const int nz = static_cast<int>(z.size());
 
   std::vector<Term> all;
-  for (int i = 0; i < L; ++i) {
+  for (int i = 0; i < nz; ++i) {
     if (std::abs(z[i]) < 1e-8) continue;  // contributes only to the first sample or two
     if (z[i].imag() > 0) all.push_back({z[i], true});
     else if (z[i].imag() == 0) all.push_back({z[i], false});

@@ -7,6 +7,14 @@
 //   2. roots z of z^L - a_1 z^{L-1} - ... - a_L; the M signal roots are the ones carrying the
 //      most energy in a least-squares fit (the L - M extraneous roots carry almost none);
 //   3. residues b_i by least squares on the Vandermonde matrix of the kept roots.
+// The default root step is the matrix pencil instead (Hua & Sarkar, IEEE Trans. ASSP 38(5),
+// 1990; same SVD, same order selection and step 3): on damped signals in noise it is markedly
+// less sensitive to L. Two damped modes (0.5 Hz 5 %, 1.3 Hz 10 %, 1 % noise, 15 s at 20 Hz,
+// 100 seeds), worst errors of the weaker mode: pencil 0.5 % in frequency and 0.4 points of
+// damping for any L in N/10..N/3; linear prediction 8 % and 6.7 points at L = N/3, 0.7 % and
+// 0.7 points at L = N/10.
+// Order selection needs the window to end while the modes are still above the noise: a long
+// noise-only tail raises the noise singular values (∝ sqrt(rows)) until a weak mode drowns.
 // Also: resampling of a recorded series onto a uniform grid over a window.
 #pragma once
 
@@ -34,13 +42,21 @@ UniformSignal resample_uniform(const std::vector<double>& t, const std::vector<d
 UniformSignal resample_uniform(const io::TimeSeries& ts, const std::string& column, double t0, double t1,
                                double dt = 0);
 
+enum class PronyMethod {
+  LinearPrediction,  // Hauer 1990 with the Kumaresan-Tufts rank-M least-squares predictor
+  MatrixPencil,      // Hua & Sarkar 1990: roots from the shift invariance of the rank-M subspace
+};
+
 struct PronyOptions {
+  PronyMethod method = PronyMethod::MatrixPencil;
   int order = 0;       // number of exponentials M; 0: choose from the singular values
   int max_order = 20;  // cap for the automatic choice
   // Automatic order: among the M ≤ max_order with σ_M > rel_tol σ_1, the one with the largest
   // gap σ_M / σ_{M+1} (the signal/noise edge of the data matrix spectrum).
   double rel_tol = 1e-4;
-  int prediction_order = 0;  // L; 0: min(N/3, 100), at least M
+  // L (prediction order; pencil parameter: the Hankel matrix has L + 1 columns).
+  // 0: N/3 capped at 100 for the pencil, N/10 (at least 2 max_order) for linear prediction.
+  int prediction_order = 0;
 };
 
 struct PronyMode {
