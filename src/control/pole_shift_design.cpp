@@ -27,16 +27,13 @@ bool PoleShiftSolver::set_model(const double* a, int na, const double* b, int nb
     }
   }
   lu_.compute(M_);
-  // Eigen's rcond estimate runs solves through the factors, which a zero pivot turns into
-  // inf/NaN garbage; the pivot-magnitude ratio catches exact singularity first.
+  // Conditioning by the ratio of the smallest to the largest LU pivot: a cheap stand-in for
+  // Eigen's rcond() (whose iterative estimate costs several solves per sample and returns
+  // garbage on an exactly zero pivot).
   const auto piv = lu_.matrixLU().diagonal().cwiseAbs();
   const double pmax = piv.maxCoeff(), pmin = piv.minCoeff();
-  if (!(pmin > rcond_min * pmax) || !std::isfinite(pmax)) {
-    rcond_ = pmax > 0 ? pmin / pmax : 0.0;
-    return false;
-  }
-  rcond_ = lu_.rcond();
-  return std::isfinite(rcond_) && rcond_ >= rcond_min;
+  rcond_ = pmax > 0 && std::isfinite(pmax) ? pmin / pmax : 0.0;
+  return rcond_ > rcond_min;
 }
 
 void PoleShiftSolver::L(double alpha, WVec& out) const {

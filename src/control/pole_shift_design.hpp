@@ -25,7 +25,7 @@ class PoleShiftSolver {
   using MMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxW, kMaxW>;
 
   // Builds M from a (a1..a_na) and b (b1..b_nb) and factors it. Returns false when M is
-  // numerically singular (reciprocal condition estimate below rcond_min: A and B share a root or
+  // numerically singular (smallest/largest LU pivot ≤ rcond_min: A and B share a root or
   // B ≈ 0); solves are then meaningless.
   bool set_model(const double* a, int na, const double* b, int nb, double rcond_min = 1e-10);
   void L(double alpha, WVec& out) const;           // eq. 12 right-hand side
@@ -39,7 +39,7 @@ class PoleShiftSolver {
   int nf() const { return nb_ - 1; }
   int ng() const { return na_ - 1; }
   int size() const { return na_ + nb_ - 1; }
-  double rcond() const { return rcond_; }
+  double rcond() const { return rcond_; }  // pivot ratio of the last set_model
   const MMat& M() const { return M_; }
   double a(int i) const { return a_[i - 1]; }
 

@@ -71,3 +71,19 @@ TEST(Poly, RealRootsInIntervalMatchEigen) {
     }
   }
 }
+
+TEST(Poly, MaxRootAbsMatchesPolynomialSolver) {
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int trial = 0; trial < 600; ++trial) {
+    Poly p;
+    p.deg = 1 + trial % 6;
+    for (int i = 0; i <= p.deg; ++i) p.c[i] = u(rng);
+    p.c[p.deg] = 1.0;
+    std::complex<double> r[kMaxPolyDeg];
+    const int n = poly_roots(p, r);
+    double m = 0;
+    for (int i = 0; i < n; ++i) m = std::max(m, std::abs(r[i]));
+    EXPECT_NEAR(max_root_abs(p), m, 1e-9 * (1 + m)) << "trial " << trial;
+  }
+}
