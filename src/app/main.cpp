@@ -1,4 +1,4 @@
-// tcsim command line: tcsim <run|validate|powerflow> CASE [--out DIR] [--set path=value]... [--quiet]
+// tcsim command line: tcsim <run|validate|powerflow|eig> CASE [--out DIR] [--set path=value]... [--quiet]
 // Exit codes: 0 ok, 1 bad input or usage, 2 simulation failed, 3 internal error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   add_case_options(validate, false);
   auto* pf = cli.add_subcommand("powerflow", "solve the power flow: buses.csv, branches.csv");
   add_case_options(pf, true);
+  auto* eig = cli.add_subcommand("eig", "linearise at the initial equilibrium: modes.csv, states.csv");
+  add_case_options(eig, true);
 
   try {
     cli.parse(argc, argv);
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     if (*run) return run_job(opt);
     if (*validate) return validate_job(opt);
     if (*pf) return powerflow_job(opt);
+    if (*eig) return eig_job(opt);
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
     return kInternalError;

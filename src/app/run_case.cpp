@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "app/model_builder.hpp"
+#include "analysis/modal.hpp"
 #include "app/recorder.hpp"
 #include "engine/simulator.hpp"
 #include "grid/power_flow.hpp"
@@ -160,29 +161,69 @@ int powerflow_job(const JobOptions& o) {
   return kOk;
 }
 
-int run_job(const JobOptions& o) {
-  auto spec = load(o);
-  if (!spec) return kBadInput;
+// Builds and initialises the model; on failure prints why and sets `code`.
+static std::optional<Model> build(const JobOptions& o, const io::CaseSpec& spec, int& code) {
   Model model;
   try {
-    model = build_model(*spec);
+    model = build_model(spec);
   } catch (const io::InputError& e) {
     print_errors(e.messages());
-    return kBadInput;
+    code = kBadInput;
+    return std::nullopt;
   } catch (const grid::NetworkError& e) {
     print_errors({e.what()});
-    return kBadInput;
+    code = kBadInput;
+    return std::nullopt;
   } catch (const grid::PowerFlowError& e) {
     fmt::print(stderr, "error: {}: power flow: {}\n", o.case_path, e.what());
-    return kSimulationFailed;
+    code = kSimulationFailed;
+    return std::nullopt;
   }
-  engine::System& sys = *model.system;
-  const auto init = sys.residual_report(0.0, model.y0.data(), model.yp0.data(), 5);
+  const auto init = model.system->residual_report(0.0, model.y0.data(), model.yp0.data(), 5);
   if (init.max_abs > kInitTolerance) {
     fmt::print(stderr, "error: {}: initialisation is not consistent (max |F| = {:.3e}); worst equations:\n{}\n",
                o.case_path, init.max_abs, init.str(5));
+    code = kSimulationFailed;
+    return std::nullopt;
+  }
+  return model;
+}
+
+int eig_job(const JobOptions& o) {
+  auto spec = load(o);
+  if (!spec) return kBadInput;
+  int code = kOk;
+  auto model = build(o, *spec, code);
+  if (!model) return code;
+  const auto start = Clock::now();
+  analysis::ModalResult modes;
+  try {
+    const auto lin = analysis::linearise(*model->system, 0.0, model->y0);
+    modes = analysis::modal_analysis(lin);
+  } catch (const std::runtime_error& e) {
+    fmt::print(stderr, "error: {}: linearisation failed: {}\n", o.case_path, e.what());
     return kSimulationFailed;
   }
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  const std::string out = o.out_dir.empty() ? default_out_dir(*spec, o.case_path) : o.out_dir;
+  fs::create_directories(out);
+  analysis::write_modal_results(modes, out);
+  if (!o.quiet) {
+    fmt::print("{}", analysis::mode_summary(modes, {.max_freq_hz = 5.0}));
+    fmt::print("{} states, linearised and solved in {:.3f} s -> {}/modes.csv, {}/states.csv\n", modes.states.size(),
+               wall, out, out);
+  }
+  return kOk;
+}
+
+int run_job(const JobOptions& o) {
+  auto spec = load(o);
+  if (!spec) return kBadInput;
+  int code = kOk;
+  auto built = build(o, *spec, code);
+  if (!built) return code;
+  Model& model = *built;
+  engine::System& sys = *model.system;
 
   std::unique_ptr<Recorder> rec;
   try {

@@ -19,5 +19,6 @@ struct JobOptions {
 int run_job(const JobOptions& o);        // tcsim run
 int validate_job(const JobOptions& o);   // tcsim validate
 int powerflow_job(const JobOptions& o);  // tcsim powerflow
+int eig_job(const JobOptions& o);        // tcsim eig: modes.csv, states.csv, mode table
 
 }  // namespace tcsim::app

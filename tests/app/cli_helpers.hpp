@@ -24,7 +24,7 @@ inline std::string slurp(const std::string& path) {
 }
 
 // Runs `tcsim ARGS` from the source directory (so case paths are repo-relative).
-inline CliResult tcsim(const std::string& args) {
+inline CliResult run_cli(const std::string& args) {
   namespace fs = std::filesystem;
   const fs::path tmp = fs::temp_directory_path() / ("tcsim_cli_" + std::to_string(::getpid()));
   fs::create_directories(tmp);

@@ -28,7 +28,7 @@ std::string write_case(const std::string& dir, const std::string& name, const st
 
 TEST(Cli, PowerflowWritesBusAndBranchTables) {
   const std::string out = fresh_dir("pf_kundur");
-  auto r = tcsim("powerflow cases/kundur_two_area/network.yaml --out " + out);
+  auto r = run_cli("powerflow cases/kundur_two_area/network.yaml --out " + out);
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string buses = slurp(out + "/buses.csv");
   EXPECT_EQ(buses.substr(0, buses.find('\n')), "bus,v_pu,angle_deg,p_gen_mw,q_gen_mvar,p_load_mw,q_load_mvar");
@@ -42,7 +42,7 @@ TEST(Cli, ValidateAcceptsShippedCases) {
   for (const auto& e : fs::recursive_directory_iterator(fs::path(TCSIM_SOURCE_DIR) / "cases")) {
     if (e.path().extension() != ".yaml") continue;
     const std::string rel = fs::relative(e.path(), TCSIM_SOURCE_DIR).string();
-    auto r = tcsim("validate " + rel);
+    auto r = run_cli("validate " + rel);
     EXPECT_EQ(r.code, 0) << rel << ": " << r.err;
   }
 }
@@ -53,7 +53,7 @@ TEST(Cli, BadInputGivesOneLineAndExitOne) {
                                    "extends: " + std::string(TCSIM_SOURCE_DIR) +
                                        "/cases/kundur_two_area/network.yaml\n"
                                        "simulation:\n  t_edn: 5\n");
-  auto r = tcsim("run " + p + " --out " + dir + "/out");
+  auto r = run_cli("run " + p + " --out " + dir + "/out");
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("typo.yaml:3:3: simulation.t_edn:"), std::string::npos) << r.err;
@@ -62,17 +62,17 @@ TEST(Cli, BadInputGivesOneLineAndExitOne) {
 }
 
 TEST(Cli, MissingFileAndBadOverride) {
-  auto r = tcsim("validate cases/does_not_exist.yaml");
+  auto r = run_cli("validate cases/does_not_exist.yaml");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("does_not_exist.yaml"), std::string::npos) << r.err;
-  r = tcsim("validate cases/kundur_two_area/network.yaml --set simulation.t_end=-3");
+  r = run_cli("validate cases/kundur_two_area/network.yaml --set simulation.t_end=-3");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("simulation.t_end"), std::string::npos) << r.err;
 }
 
 TEST(Cli, UsageErrorsExitOne) {
-  EXPECT_EQ(tcsim("").code, 1);
-  EXPECT_EQ(tcsim("frobnicate x.yaml").code, 1);
-  EXPECT_EQ(tcsim("run").code, 1);
-  EXPECT_EQ(tcsim("--help").code, 0);
+  EXPECT_EQ(run_cli("").code, 1);
+  EXPECT_EQ(run_cli("frobnicate x.yaml").code, 1);
+  EXPECT_EQ(run_cli("run").code, 1);
+  EXPECT_EQ(run_cli("--help").code, 0);
 }
