@@ -28,24 +28,28 @@ controllers:
     type: pole_shift
     input: plant.y
     actuator: plant.u
-    Ts_s: 0.1
-    rls:                      # ARMA(3, 3, 2), nd = 1, constrained extended RLS (eq. 2-8)
-      na: 3
-      nb: 3
-      nc: 2
-      nd: 1
-      p0: 1000
-      forgetting: fixed
-      lambda: 0.98
-      constrained: true
-      beta0: 0.10
-    alpha_search: exact       # or nelder_mead (the paper's)
-    mu: 0.3
-    alpha_ss: 0.6
-    stability_margin: 0.02
-    u_min: -0.55              # the controller knows the actuator's limits ...
-    u_max: 0.55
-    du_max_per_s: 0.8         # ... including its slew rate
-    dither: 0.01              # PRBS amplitude
-    warmup_s: 2.0             # identification only before closing the loop
-    reference_mode: servo     # F u = -G y + T(alpha) y_r, T = A(alpha)/B(1)
+    pole_shift:
+      Ts_s: 0.1
+      rls:                      # ARMA(3, 3, 2), nd = 1, constrained extended RLS (eq. 2-8)
+        na: 3
+        nb: 3
+        nc: 2
+        nd: 1
+        p0: 1000
+        forgetting: fixed
+        lambda: 0.98
+        constrained: true
+        beta0: 0.10
+      alpha_search: exact       # or nelder_mead (the paper's)
+      mu: 0.3
+      alpha_ss: 0.6
+      stability_margin: 0.02
+      u_min: -0.55              # the controller knows the actuator's limits ...
+      u_max: 0.55
+      du_max_per_s: 0.8         # ... including its slew rate
+      dither: 0.01              # PRBS amplitude
+      warmup_s: 2.0             # identification only before closing the loop
+      reference_mode: servo     # F u = -G y + T(alpha) y_r, T = A(alpha)/B(1)
+
+record:
+  signals: [plant.*, ctrl.ps.alpha, ctrl.ps.a*, ctrl.ps.b*, ctrl.ps.u, ctrl.ps.y_hat]

@@ -1,4 +1,4 @@
-// tcsim command line: tcsim <run|validate|powerflow|eig> CASE [--out DIR] [--set path=value]... [--quiet]
+// tcsim command line: tcsim <run|validate|powerflow|eig> CASE, tcsim poleshift --a .. --b .. --alpha A [--out DIR] [--set path=value]... [--quiet]
 // Exit codes: 0 ok, 1 bad input or usage, 2 simulation failed, 3 internal error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "app/run_case.hpp"
+#include "control/pole_shift_design.hpp"
 
 using namespace tcsim::app;
 
@@ -28,6 +29,15 @@ int main(int argc, char** argv) {
   auto* eig = cli.add_subcommand("eig", "linearise at the initial equilibrium: modes.csv, states.csv");
   add_case_options(eig, true);
 
+  std::vector<double> a, b;
+  double alpha = 0;
+  bool json = false;
+  auto* ps = cli.add_subcommand("poleshift", "pole-shift controller design for a given ARMA model (paper eq. 11-12)");
+  ps->add_option("--a", a, "A(z^-1) coefficients a1,a2,...")->required()->delimiter(',');
+  ps->add_option("--b", b, "B(z^-1) coefficients b1,b2,... (B = b1 z^-1 + ...)")->required()->delimiter(',');
+  ps->add_option("--alpha", alpha, "pole-shift factor")->required();
+  ps->add_flag("--json", json, "print JSON: F, G, open_loop_poles, closed_loop_poles");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -39,6 +49,16 @@ int main(int argc, char** argv) {
     if (*validate) return validate_job(opt);
     if (*pf) return powerflow_job(opt);
     if (*eig) return eig_job(opt);
+    if (*ps) {
+      try {
+        fmt::print("{}\n", json ? tcsim::control::design_report_json(a, b, alpha)
+                                : tcsim::control::design_report_text(a, b, alpha));
+      } catch (const std::invalid_argument& e) {
+        fmt::print(stderr, "error: poleshift: {}\n", e.what());
+        return kBadInput;
+      }
+      return kOk;
+    }
   } catch (const std::exception& e) {
     fmt::print(stderr, "internal error: {}\n", e.what());
     return kInternalError;

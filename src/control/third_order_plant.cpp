@@ -35,7 +35,6 @@ double ThirdOrderPlant::reference(double t) const {
 
 ThirdOrderPlantCase third_order_plant_default_case() {
   ThirdOrderPlantCase c;
-  c.description = "Nonlinear third-order discrete plant of Rai et al. 2013 II-C";
   c.simulation.t_end = 120;
   c.simulation.seed = 1;
   PoleShiftControllerSpec ps;
@@ -50,7 +49,7 @@ ThirdOrderPlantCase third_order_plant_default_case() {
 }
 
 io::TimeSeries run_third_order_plant(const ThirdOrderPlantCase& c) {
-  if (c.controllers.size() != 1 || c.controllers[0].type != "pole_shift")
+  if (c.controllers.size() != 1)
     throw std::invalid_argument("third_order_plant: needs exactly one pole_shift controller");
   const auto& cs = c.controllers[0];
   const double Ts = c.plant.Ts_s;

@@ -37,36 +37,17 @@ class ThirdOrderPlant {
   double y_[8] = {}, ua_[8] = {};  // newest first
 };
 
+// The closed-loop bench: plant, one pole-shift controller, run length and seed. A case file
+// reaches it through io::CaseSpec (`plant:` and `controllers:`); see cases/examples/.
 struct PoleShiftControllerSpec {
   std::string id = "ps";
-  std::string type = "pole_shift";
-  std::string input = "plant.y";
-  std::string actuator = "plant.u";
   PoleShiftConfig pole_shift;
-  template <class V> void fields(V& v) {
-    v.text("id", id, {.doc = "controller id; signals ctrl.<id>.*"});
-    v.text("type", type, {.choices = {"pole_shift"}, .doc = "controller type"});
-    v.text("input", input, {.def = std::string("plant.y"), .doc = "measured signal"});
-    v.text("actuator", actuator, {.def = std::string("plant.u"), .doc = "actuated input"});
-    pole_shift.fields(v);  // parameters inline in the same map
-  }
 };
 
-// The case file cases/examples/third_order_plant.yaml.
 struct ThirdOrderPlantCase {
-  std::string name = "third_order_plant";
-  std::string description;
   io::SimulationSpec simulation;  // t_end and seed are used
   ThirdOrderPlantSpec plant;
-  std::vector<PoleShiftControllerSpec> controllers;  // exactly one (pole_shift)
-
-  template <class V> void fields(V& v) {
-    v.text("name", name, {.def = std::string(""), .doc = "case name"});
-    v.text("description", description, {.def = std::string(""), .doc = "free text"});
-    v.sub("simulation", simulation, {.doc = "t_end and seed"});
-    v.sub("plant", plant, {.required = true, .doc = "third-order discrete plant of paper II-C"});
-    v.list("controllers", controllers, "exactly one pole_shift controller");
-  }
+  std::vector<PoleShiftControllerSpec> controllers;  // exactly one
 };
 
 // Defaults of the case file (t_end 120 s, controller "ps" tuned as in the YAML).

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "control/controller_spec.hpp"
+#include "control/third_order_plant_spec.hpp"
 #include "io/fields.hpp"
 #include "machines/exciter_st1a_params.hpp"
 #include "machines/governor_hydro_params.hpp"
@@ -241,6 +243,9 @@ struct CaseSpec {
   std::vector<LoadSpec> loads;
   std::vector<GeneratorSpec> generators;
   std::vector<DisturbanceSpec> disturbances;
+  std::vector<control::ControllerSpec> controllers;
+  // The paper's discrete test plant (II-C) instead of a network: a case has one or the other.
+  std::optional<control::ThirdOrderPlantSpec> plant;
   SimulationSpec simulation;
   RecordSpec record;
 
@@ -257,6 +262,8 @@ struct CaseSpec {
     v.list("loads", loads, "loads");
     v.list("generators", generators, "generators (power-flow data; dynamics in their sub-blocks)");
     v.list("disturbances", disturbances, "timed disturbances");
+    v.list("controllers", controllers, "supplementary damping controllers");
+    v.optional("plant", plant, "the paper's nonlinear third-order test plant (instead of a network)");
     v.sub("simulation", simulation, {.doc = "solver and run settings"});
     v.sub("record", record, {.doc = "what to write to timeseries.csv"});
   }

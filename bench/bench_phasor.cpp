@@ -1,0 +1,51 @@
+// Phasor-formulation speed on the Kundur two-area cases: the whole 20 s fault run (report its
+// real-time factor = simulated seconds per wall second) and the linearisation + eigen-solution.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "analysis/modal.hpp"
+#include "app/model_builder.hpp"
+#include "engine/simulator.hpp"
+#include "io/case_loader.hpp"
+
+using namespace tcsim;
+
+namespace {
+
+io::CaseSpec kundur(const char* name) {
+  return io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/kundur_two_area/" + name);
+}
+
+void BM_KundurFault20s(benchmark::State& state) {
+  const auto spec = kundur("fault.yaml");
+  long steps = 0;
+  for (auto _ : state) {
+    auto m = app::build_model(spec);
+    engine::SolverOptions opt;
+    opt.rtol = spec.simulation.rtol;
+    opt.atol = spec.simulation.atol;
+    opt.record_dt = spec.record.dt;
+    engine::Simulator sim(*m.system, opt);
+    auto r = sim.run(0.0, spec.simulation.t_end, m.y0, m.yp0, {});
+    if (!r.ok) state.SkipWithError(r.message.c_str());
+    steps = r.stats.steps;
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  // Simulated seconds per wall second: the real-time factor.
+  state.counters["real_time_factor"] =
+      benchmark::Counter(spec.simulation.t_end * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_KundurFault20s)->Unit(benchmark::kMillisecond);
+
+void BM_KundurEig(benchmark::State& state) {
+  const auto spec = kundur("st1a.yaml");
+  auto m = app::build_model(spec);
+  for (auto _ : state) {
+    auto modes = analysis::modal_analysis(analysis::linearise(*m.system, 0.0, m.y0));
+    benchmark::DoNotOptimize(modes.modes.data());
+  }
+}
+BENCHMARK(BM_KundurEig)->Unit(benchmark::kMillisecond);
+
+}  // namespace
