@@ -1,0 +1,79 @@
+// Conventional lead-lag damping controller as a continuous DAE block (../shared/DESIGN.md §4,
+// "Supplementary controllers"). Structure of Kundur's PSS (Power System Stability and Control,
+// Fig. 12.13) and of the paper's conventional TCSC controller (Rai et al. 2013):
+//
+//   v  = input_scale · (x_in − x_in0)                         deviation from the t = 0 value
+//   w  = sTw/(1 + sTw) v        = v − xw,   Tw xw' = v − xw   washout
+//   y1 = (1 + sT1)/(1 + sT2) w  = T1/T2 w + (1 − T1/T2) x1,   T2 x1' = w − x1
+//   y2 = (1 + sT3)/(1 + sT4) y1 (same form, state x2)
+//   u  = limit(K y2, u_min, u_max)
+//
+// A stage with T1 = T2 (including both 0) is a pass-through: its state variable stays but
+// becomes algebraic (x = input), as in the ST1A exciter. T2 = 0 with T1 > 0 is an improper lead
+// and is rejected. The limit is the IEEE PSS output limit: static (windup) — the states run free
+// and only the output clamps — with its modes switched by root events (machines::StaticClamp).
+//
+// Owns ctrl.<id>.xw, .x1, .x2 (states) and ctrl.<id>.u (algebraic output); reads `input_var`.
+// init_rank 3 (after machines, exciters and the network, whose values it measures): captures
+// x_in0 from y; every state is then at zero deviation and u = 0.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "control/lead_lag_params.hpp"
+#include "engine/block.hpp"
+#include "machines/exciter_governor_limits.hpp"
+
+namespace tcsim::control {
+
+class LeadLag : public engine::Block<LeadLag, 5, 4> {
+ public:
+  enum Local { XW, X1, X2, U, IN };
+
+  // Throws std::invalid_argument for inconsistent parameters (naming the keys).
+  LeadLag(std::string id, const LeadLagParams& p, std::string input_var, double input_scale = 1.0);
+  std::string kind() const override { return "ctrl"; }
+  void declare(engine::Layout& l) override;
+  void connect(const engine::Layout& l) override;
+  int init_rank() const override { return 3; }
+  void initialise(double* y, double* yp) override;
+
+  template <class S>
+  void eval(double t, const S* x, const S* xp, S* f) const;
+
+  // Roots: [0] = K y2 − u_max, [1] = K y2 − u_min.
+  int num_roots() const override { return 2; }
+  void roots(double t, const double* y, const double* yp, double* g) const override;
+  int root_direction(int i) const override;
+  bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  bool settle_modes(double t, const double* y, const double* yp) override;
+
+  // ctrl.<id>.u, .u_unlimited (K y2), .washout (w), .input (v).
+  void signal_names(std::vector<std::string>& names) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override;
+
+  const LeadLagParams& params() const { return p_; }
+  machines::Lim mode() const { return lim_.mode; }
+  double input0() const { return x_in0_; }
+  // K y2 from the global state, for tests and roots.
+  double u_unlimited(const double* y) const;
+
+ private:
+  template <class S>
+  struct Sig {
+    S v, w, y1, y2;
+  };
+  template <class S>
+  Sig<S> sig(const S* x) const;
+  bool st1_dyn() const { return p_.T2_s > 0 && p_.T1_s != p_.T2_s; }
+  bool st2_dyn() const { return p_.T4_s > 0 && p_.T3_s != p_.T4_s; }
+
+  LeadLagParams p_;
+  std::string input_var_;
+  double scale_;
+  double x_in0_ = 0;
+  machines::StaticClamp lim_;
+};
+
+}  // namespace tcsim::control
