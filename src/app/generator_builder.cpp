@@ -35,7 +35,8 @@ auto checked(const io::GeneratorSpec& g, const char* block, F&& make) {
 }  // namespace
 
 GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& net,
-                                 const grid::PowerFlowResult& pf, engine::System& sys) {
+                                 const grid::PowerFlowResult& pf, engine::System& sys,
+                                 const std::map<std::string, std::string>& vs_inputs) {
   GeneratorControls controls;
   for (size_t k = 0; k < spec.generators.size(); ++k) {
     const io::GeneratorSpec& g = spec.generators[k];
@@ -56,8 +57,10 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
 
     const std::string efd = "gen." + g.id + ".efd", pm = "gen." + g.id + ".pm";
     if (g.exciter_st1a) {
+      machines::ST1APorts ports;
+      if (auto it = vs_inputs.find(g.id); it != vs_inputs.end()) ports.vs = it->second;
       auto* ex = static_cast<machines::ExciterST1A*>(&sys.add(checked(g, "exciter_st1a", [&] {
-        return std::make_unique<machines::ExciterST1A>(g.id, g.bus, *g.exciter_st1a);
+        return std::make_unique<machines::ExciterST1A>(g.id, g.bus, *g.exciter_st1a, ports);
       })));
       controls.set(g.id, true, [ex](double t, double d) { ex->add_vref_step(t, d); });
     } else {

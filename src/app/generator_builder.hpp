@@ -31,7 +31,10 @@ class GeneratorControls {
   std::map<std::string, StepFn> vref_, pref_;
 };
 
+// `vs_inputs` maps a generator id to the variable its exciter adds as supplementary input (a
+// damping controller's output).
 GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& net,
-                                 const grid::PowerFlowResult& pf, engine::System& sys);
+                                 const grid::PowerFlowResult& pf, engine::System& sys,
+                                 const std::map<std::string, std::string>& vs_inputs);
 
 }  // namespace tcsim::app

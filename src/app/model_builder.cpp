@@ -6,6 +6,7 @@
 #include <map>
 
 #include "app/generator_builder.hpp"
+#include "control/registry.hpp"
 #include "grid/bus_fault.hpp"
 #include "grid/phasor_branch.hpp"
 #include "grid/phasor_bus.hpp"
@@ -74,10 +75,57 @@ void add_disturbance(const io::DisturbanceSpec& d, const io::CaseSpec& spec, eng
   }
 }
 
+// Where each controller's output goes: today the supplementary input of a generator's exciter
+// (a PSS); the TCSC boost reference joins when the TCSC lands.
+std::map<std::string, std::string> controller_actuators(const io::CaseSpec& spec) {
+  std::map<std::string, std::string> vs;
+  for (const auto& c : spec.controllers) {
+    if (c.type == "none") continue;
+    const std::string& a = c.actuator;
+    const io::GeneratorSpec* gen = nullptr;
+    if (a.rfind("gen.", 0) == 0 && a.size() > 7 && a.substr(a.size() - 3) == ".vs")
+      for (const auto& g : spec.generators)
+        if (g.id == a.substr(4, a.size() - 7)) gen = &g;
+    if (!gen) bad(c.where, "actuator", fmt::format("'{}' is not an actuator; use gen.<generator id>.vs", a));
+    if (!gen->exciter_st1a)
+      bad(c.where, "actuator", fmt::format("generator '{}' has no exciter whose supplementary input could take it", gen->id));
+    if (!vs.emplace(gen->id, control::controller_output(c)).second)
+      bad(c.where, "actuator", fmt::format("another controller already drives '{}'", a));
+  }
+  return vs;
+}
+
+void add_controllers(const io::CaseSpec& spec, engine::System& sys) {
+  for (const auto& c : spec.controllers) {
+    if (c.input.empty() && c.type != "none") bad(c.where, "input", "required: the measured variable, e.g. gen.G1.omega");
+    std::unique_ptr<engine::Component> comp;
+    try {
+      comp = control::make_controller(c, static_cast<std::uint64_t>(spec.simulation.seed));
+    } catch (const std::invalid_argument& e) {
+      bad(c.where, c.type, e.what());
+    }
+    if (comp) sys.add(std::move(comp));
+  }
+}
+
+// Port names come from the case only for controllers: an unresolved one is an input error there.
+void finalise_with_locations(const io::CaseSpec& spec, engine::System& sys) {
+  try {
+    sys.finalise();
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    for (const auto& c : spec.controllers)
+      if (what.rfind("ctrl." + c.id + ":", 0) == 0)
+        bad(c.where, "input", fmt::format("no variable '{}' in this model (e.g. gen.<id>.omega)", c.input));
+    throw;
+  }
+}
+
 }  // namespace
 
 Model build_model(const io::CaseSpec& spec) {
   Model m;
+  if (spec.plant) bad({spec.source_file, 0, 0, "plant"}, "", "a plant case has no network model to build");
   m.formulation = spec.simulation.formulation;
   if (m.formulation != "phasor")
     bad({spec.source_file, 0, 0, "simulation"}, "formulation",
@@ -96,10 +144,11 @@ Model build_model(const io::CaseSpec& spec) {
   for (const auto& ld : m.net.loads)
     reg.loads[ld.id] = &sys.emplace<grid::PhasorLoad>(ld.id, m.net.buses[ld.bus].id, ld.s, std::abs(m.pf.v[ld.bus]),
                                                        ld.p_model, ld.q_model, ld.v_threshold_pu, S);
-  GeneratorControls gens = add_generators(spec, m.net, m.pf, sys);
+  GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, controller_actuators(spec));
+  add_controllers(spec, sys);
   for (const auto& d : spec.disturbances) add_disturbance(d, spec, sys, reg, gens);
 
-  sys.finalise();
+  finalise_with_locations(spec, sys);
   sys.initialise(m.y0, m.yp0);
   return m;
 }

@@ -1,6 +1,7 @@
 #include "app/run_case.hpp"
 
 #include <fmt/format.h>
+#include <fnmatch.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include "app/model_builder.hpp"
 #include "analysis/modal.hpp"
 #include "app/recorder.hpp"
+#include "control/third_order_plant.hpp"
 #include "engine/simulator.hpp"
 #include "grid/power_flow.hpp"
 #include "io/case_loader.hpp"
@@ -119,9 +121,81 @@ constexpr double kInitTolerance = 1e-8;
 
 }  // namespace
 
+// The plant bench of paper II-C: its one controller must be a pole-shift on plant.y -> plant.u.
+// Returns the bench, or prints why not.
+static std::optional<control::ThirdOrderPlantCase> plant_case(const io::CaseSpec& spec) {
+  auto fail = [&](const io::SourceLoc& at, const std::string& field, const std::string& what) {
+    io::SourceLoc w = at;
+    if (!field.empty()) w.path += "." + field;
+    print_errors({w.str() + ": " + what});
+    return std::nullopt;
+  };
+  const io::SourceLoc top{spec.source_file, 0, 0, "controllers"};
+  if (!spec.buses.empty() || !spec.generators.empty())
+    return fail({spec.source_file, 0, 0, "plant"}, "", "a case has either a plant or a network, not both");
+  if (spec.controllers.size() != 1) return fail(top, "", "the plant case takes exactly one controller");
+  const auto& c = spec.controllers[0];
+  if (c.type != "pole_shift") return fail(c.where, "type", "the plant case is a bench for the pole_shift controller");
+  if (c.input != "plant.y") return fail(c.where, "input", "must be plant.y in the plant case");
+  if (c.actuator != "plant.u") return fail(c.where, "actuator", "must be plant.u in the plant case");
+  if (!c.pole_shift) return fail(c.where, "pole_shift", "the pole_shift parameter block is required");
+  control::ThirdOrderPlantCase pc;
+  pc.simulation = spec.simulation;
+  pc.plant = *spec.plant;
+  pc.controllers.push_back({c.id, *c.pole_shift});
+  return pc;
+}
+
+static int run_plant(const JobOptions& o, const io::CaseSpec& spec) {
+  auto pc = plant_case(spec);
+  if (!pc) return kBadInput;
+  io::TimeSeries full;
+  const auto start = Clock::now();
+  try {
+    full = control::run_third_order_plant(*pc);
+  } catch (const std::invalid_argument& e) {
+    print_errors({fmt::format("{}: {}", o.case_path, e.what())});
+    return kBadInput;
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+  // The record list selects columns as it does for a network case.
+  io::TimeSeries ts;
+  std::vector<int> pick;
+  for (size_t j = 0; j < full.names.size(); ++j) {
+    bool keep = spec.record.signals.empty();
+    for (const auto& p : spec.record.signals) keep = keep || fnmatch(p.c_str(), full.names[j].c_str(), 0) == 0;
+    if (keep) {
+      pick.push_back(static_cast<int>(j));
+      ts.names.push_back(full.names[j]);
+    }
+  }
+  for (size_t k = 0; k < full.t.size(); ++k) {
+    std::vector<double> row;
+    for (int j : pick) row.push_back(full.rows[k][j]);
+    ts.add_row(full.t[k], std::move(row));
+  }
+  engine::RunResult res;
+  res.t_reached = full.t.empty() ? 0.0 : full.t.back();
+  res.stats.steps = static_cast<long>(full.t.size());
+  res.stats.time_events = static_cast<long>(full.t.size());
+  const std::string out = o.out_dir.empty() ? default_out_dir(spec, o.case_path) : o.out_dir;
+  fs::create_directories(out);
+  io::write_csv(ts, out + "/timeseries.csv");
+  io::write_file_atomic(out + "/case.resolved.yaml", spec.resolved_yaml);
+  io::write_file_atomic(out + "/summary.json", summary_json(spec, res, wall, ts.names.size(), ts.t.size()));
+  if (!o.quiet)
+    fmt::print("{}: discrete plant, {} samples, wall {:.3f} s -> {}\n", spec.name, full.t.size(), wall, out);
+  return kOk;
+}
+
 int validate_job(const JobOptions& o) {
   auto spec = load(o);
   if (!spec) return kBadInput;
+  if (spec->plant) {
+    if (!plant_case(*spec)) return kBadInput;
+    fmt::print("{}: ok (plant case, 1 controller)\n", o.case_path);
+    return kOk;
+  }
   try {
     auto net = grid::build_network(*spec);
     fmt::print("{}: ok ({} buses, {} branches, {} generators, {} loads, {} disturbances)\n", o.case_path,
@@ -219,6 +293,7 @@ int eig_job(const JobOptions& o) {
 int run_job(const JobOptions& o) {
   auto spec = load(o);
   if (!spec) return kBadInput;
+  if (spec->plant) return run_plant(o, *spec);
   int code = kOk;
   auto built = build(o, *spec, code);
   if (!built) return code;

@@ -262,12 +262,14 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
     }
     const bool at_rec = std::fabs(t - t_rec) <= 1e-10 * std::max(1.0, std::fabs(t));
     const bool at_event = std::fabs(t - t_event) <= 1e-10 * std::max(1.0, std::fabs(t));
+    // At an event, stamp everything with the event instant exactly, so its rows are not smeared
+    // by rounding of the record grid.
+    if (at_event) t = t_event;
     if (at_rec) {
       record(t);
       ++k_rec;
     }
     if (at_event) {
-      t = t_event;  // exactly, so the event instant is not smeared by rounding
       if (!at_rec) record(t);
       ++m.stats.time_events;
       const bool changed = m.sys.on_time_event(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
