@@ -120,6 +120,7 @@ struct Simulator::Impl {
       if (sys.num_roots() > 0) check(IDARootInit(mem, sys.num_roots(), root_fn), "IDARootInit");
       initialised = true;
     } else {
+      collect_stats();
       check(IDAReInit(mem, t0, y, yp), "IDAReInit");
       ++stats.reinits;
     }
@@ -145,20 +146,21 @@ struct Simulator::Impl {
     return rep.str(5);
   }
 
+  // IDAReInit zeroes IDA's counters, so they are banked before every re-initialisation.
   void collect_stats() {
     long v = 0;
     IDAGetNumSteps(mem, &v);
-    stats.steps = v;
+    stats.steps += v;
     IDAGetNumResEvals(mem, &v);
-    stats.residual_evals = v;
+    stats.residual_evals += v;
     IDAGetNumJacEvals(mem, &v);
-    stats.jacobian_evals = v;
+    stats.jacobian_evals += v;
     IDAGetNumNonlinSolvIters(mem, &v);
-    stats.nonlinear_iters = v;
+    stats.nonlinear_iters += v;
     IDAGetNumErrTestFails(mem, &v);
-    stats.error_test_fails = v;
+    stats.error_test_fails += v;
     IDAGetNumNonlinSolvConvFails(mem, &v);
-    stats.nonlinear_conv_fails = v;
+    stats.nonlinear_conv_fails += v;
   }
 };
 
@@ -185,7 +187,6 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
   RunResult res;
   m.load(yv, ypv);
   m.init_ida(t0);
-  // Long-run steps (IDA accumulates its counters across IDAReInit, so collect once at the end).
   const double dt = m.opt.record_dt;
   const long n_rec = static_cast<long>(std::floor((t_end - t0) / dt + 1e-9));
   long k_rec = 1;

@@ -353,6 +353,10 @@ TEST(Engine, SampledControllerMatchesDiscreteRecursion) {
     EXPECT_NEAR(tr.y[n][0], x, 1e-8) << "t = " << tr.t[n];
   }
   EXPECT_EQ(k, 30);
+  // Counters survive the re-initialisation at every sample: each of the 30 intervals took steps.
+  EXPECT_EQ(res.stats.time_events, 30);
+  EXPECT_EQ(res.stats.reinits, 30);
+  EXPECT_GE(res.stats.steps, 60);
 }
 
 namespace {
