@@ -117,6 +117,11 @@ struct Simulator::Impl {
       check(IDASetLinearSolver(mem, LS, A), "IDASetLinearSolver");
       check(IDASetJacFn(mem, jac_fn), "IDASetJacFn");
       if (opt.max_step > 0) check(IDASetMaxStep(mem, opt.max_step), "IDASetMaxStep");
+      // A switching event can move the network solution far (a line trip that islands an area):
+      // give the consistent-initialisation Newton more room than IDA's defaults (10/4/5).
+      check(IDASetMaxNumItersIC(mem, 50), "IDASetMaxNumItersIC");
+      check(IDASetMaxNumJacsIC(mem, 20), "IDASetMaxNumJacsIC");
+      check(IDASetMaxNumStepsIC(mem, 20), "IDASetMaxNumStepsIC");
       if (sys.num_roots() > 0) check(IDARootInit(mem, sys.num_roots(), root_fn), "IDARootInit");
       initialised = true;
     } else {

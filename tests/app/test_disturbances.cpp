@@ -1,0 +1,104 @@
+// Each disturbance type acts in the engine exactly when and where the case says (issue 3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/model_builder.hpp"
+#include "app/recorder.hpp"
+#include "engine/simulator.hpp"
+#include "io/case_loader.hpp"
+
+using namespace tcsim;
+
+namespace {
+
+struct Run {
+  io::TimeSeries ts;
+  engine::RunResult result;
+  double at(double t, const std::string& signal, bool after = true) const {
+    const int j = ts.column(signal);
+    EXPECT_GE(j, 0) << signal;
+    // The recorder writes an event instant twice: before and after the jump.
+    int found = -1;
+    for (size_t k = 0; k < ts.t.size(); ++k)
+      if (std::fabs(ts.t[k] - t) < 1e-9) {
+        found = static_cast<int>(k);
+        if (!after) break;
+      }
+    EXPECT_GE(found, 0) << "no row at t = " << t;
+    return found >= 0 && j >= 0 ? ts.rows[found][j] : NAN;
+  }
+};
+
+// The st1a case (t_end 3 s) with one disturbance added through --set-style overrides.
+Run run_with(const std::string& disturbance, const std::vector<std::string>& signals) {
+  const std::string base = std::string(TCSIM_SOURCE_DIR) + "/cases/kundur_two_area/st1a.yaml";
+  auto spec = io::load_case(base, {"disturbances=[" + disturbance + "]", "simulation.t_end=3"});
+  auto m = app::build_model(spec);
+  app::Recorder rec(*m.system, signals);
+  engine::Simulator sim(*m.system, {.rtol = 1e-6, .atol = 1e-8, .record_dt = 0.01});
+  Run r;
+  r.result = sim.run(0.0, 3.0, m.y0, m.yp0, rec.observer());
+  r.ts = rec.series();
+  return r;
+}
+
+}  // namespace
+
+TEST(Disturbances, BranchTripAndRecloseSwitchTheFlow) {
+  // Opening the 7-8 double circuit splits the areas (each keeps its own load); reclosed 0.2 s later.
+  auto r = run_with("{id: T, type: branch_trip, branch: L7_8, t_s: 0.5, reclose_after_s: 0.2}",
+                    {"line.L7_8.p_mw", "line.L8_9.p_mw"});
+  ASSERT_TRUE(r.result.ok) << r.result.message;
+  EXPECT_NEAR(r.at(0.5, "line.L7_8.p_mw", false), 400.3, 0.1);  // the tie flow before the trip
+  EXPECT_EQ(r.at(0.5, "line.L7_8.p_mw"), 0.0);
+  EXPECT_EQ(r.at(0.7, "line.L7_8.p_mw", false), 0.0);
+  EXPECT_GT(std::fabs(r.at(0.7, "line.L7_8.p_mw")), 100.0);  // reclosed onto a larger angle
+  // Bus 8 is fed from bus 9 only while the circuit is open: L8_9 then carries just its charging.
+  EXPECT_LT(std::fabs(r.at(0.6, "line.L8_9.p_mw")), 1.0);
+  EXPECT_EQ(r.result.stats.time_events, 2);
+}
+
+TEST(Disturbances, LoadStepAndRejectionChangeTheLoad) {
+  // The case's loads: P constant current, Q constant impedance, so after a change of P0, Q0 the
+  // load is P0 V/V0 and Q0 (V/V0)^2 at whatever voltage the network settles to at that instant.
+  auto step = run_with("{id: S, type: load_step, load: LD7, t_s: 0.5, dp_mw: 100, dq_mvar: 20}",
+                       {"load.LD7.*", "bus.7.v_pu"});
+  ASSERT_TRUE(step.result.ok) << step.result.message;
+  const double v0 = step.at(0.5, "bus.7.v_pu", false), v1 = step.at(0.5, "bus.7.v_pu");
+  EXPECT_NEAR(step.at(0.5, "load.LD7.p_mw", false), 967.0, 1e-6);  // power-flow value
+  EXPECT_NEAR(step.at(0.5, "load.LD7.p_mw"), 1067.0 * v1 / v0, 1e-6);
+  EXPECT_NEAR(step.at(0.5, "load.LD7.q_mvar"), 120.0 * (v1 / v0) * (v1 / v0), 1e-6);
+  EXPECT_LT(v1, v0);  // more load, lower voltage
+  auto rej = run_with("{id: R, type: load_rejection, load: LD9, t_s: 0.5, fraction: 0.25}",
+                      {"load.LD9.p_mw", "bus.9.v_pu"});
+  ASSERT_TRUE(rej.result.ok) << rej.result.message;
+  const double u0 = rej.at(0.5, "bus.9.v_pu", false), u1 = rej.at(0.5, "bus.9.v_pu");
+  EXPECT_NEAR(rej.at(0.5, "load.LD9.p_mw", false), 1767.0, 1e-6);
+  EXPECT_NEAR(rej.at(0.5, "load.LD9.p_mw"), 0.75 * 1767.0 * u1 / u0, 1e-6);
+  EXPECT_GT(u1, u0);
+}
+
+TEST(Disturbances, VrefAndPrefStepsReachTheControls) {
+  auto v = run_with("{id: V, type: vref_step, generator: G1, t_s: 0.5, delta_pu: 0.02}",
+                    {"exciter.G1.vref_pu", "gen.G1.vt_pu"});
+  ASSERT_TRUE(v.result.ok) << v.result.message;
+  EXPECT_NEAR(v.at(0.5, "exciter.G1.vref_pu") - v.at(0.5, "exciter.G1.vref_pu", false), 0.02, 1e-12);
+  EXPECT_GT(v.at(3.0, "gen.G1.vt_pu"), v.at(0.5, "gen.G1.vt_pu", false) + 0.005);
+  // No governor: the held mechanical power steps, and G1 accelerates relative to the others.
+  auto p = run_with("{id: P, type: pref_step, generator: G1, t_s: 0.5, delta_pu: 0.05}",
+                    {"gen.G1.delta_deg", "gen.G3.delta_deg", "gen.G1.p_mw"});
+  ASSERT_TRUE(p.result.ok) << p.result.message;
+  const double d0 = p.at(0.5, "gen.G1.delta_deg") - p.at(0.5, "gen.G3.delta_deg");
+  const double d1 = p.at(1.5, "gen.G1.delta_deg") - p.at(1.5, "gen.G3.delta_deg");
+  EXPECT_GT(d1, d0 + 1.0);
+}
+
+TEST(Disturbances, FaultDurationInCyclesIsExact) {
+  auto r = run_with("{id: F, type: bus_fault, bus: \"8\", t_s: 1.0, duration_cycles: 6}", {"bus.8.v_pu"});
+  ASSERT_TRUE(r.result.ok) << r.result.message;
+  EXPECT_GT(r.at(1.0, "bus.8.v_pu", false), 0.9);
+  EXPECT_LT(r.at(1.0, "bus.8.v_pu"), 1e-3);  // bolted: 1e-6 pu fault resistance
+  EXPECT_LT(r.at(1.1, "bus.8.v_pu", false), 1e-3);  // 6 cycles at 60 Hz end at exactly 1.1 s
+  EXPECT_GT(r.at(1.1, "bus.8.v_pu"), 0.5);
+}
