@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/block.hpp"
+#include "engine/schedule.hpp"
 
 namespace tcsim::engine {
 
@@ -25,21 +26,10 @@ class HeldValue : public Block<HeldValue, 1, 1> {
   // After the components that write the value this one holds.
   int init_rank() const override { return 10; }
   void initialise(double* y, double*) override { value_ = y[var_[0]]; }
-  void add_step(double t, double delta) { steps_.push_back({t, delta}); }
-  double next_event_time(double t) const override {
-    double next = kNever;
-    for (const auto& s : steps_)
-      if (s.t > t && s.t < next) next = s.t;
-    return next;
-  }
+  void add_step(double t, double delta) { steps_.add(t, delta); }
+  double next_event_time(double t) const override { return steps_.next_after(t); }
   bool on_time_event(double t, double*, double*) override {
-    bool changed = false;
-    for (const auto& s : steps_)
-      if (s.t == t) {
-        value_ += s.delta;
-        changed = true;
-      }
-    return changed;
+    return steps_.apply_at(t, [&](double delta) { value_ += delta; });
   }
   template <class S>
   void eval(double, const S* x, const S*, S* f) const {
@@ -48,12 +38,9 @@ class HeldValue : public Block<HeldValue, 1, 1> {
   double value() const { return value_; }
 
  private:
-  struct Step {
-    double t, delta;
-  };
   std::string kind_, var_name_;
   double value_ = 0;
-  std::vector<Step> steps_;
+  Schedule<double> steps_;
 };
 
 }  // namespace tcsim::engine

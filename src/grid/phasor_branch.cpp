@@ -16,17 +16,11 @@ void PhasorBranch::connect(const engine::Layout& l) {
   eq_ = var_;
 }
 
-double PhasorBranch::next_event_time(double t) const {
-  double next = engine::kNever;
-  for (const auto& s : switching_)
-    if (s.t > t && s.t < next) next = s.t;
-  return next;
-}
+double PhasorBranch::next_event_time(double t) const { return switching_.next_after(t); }
 
 bool PhasorBranch::on_time_event(double t, double*, double*) {
   const bool before = closed_;
-  for (const auto& s : switching_)
-    if (s.t == t) closed_ = s.closed;
+  switching_.apply_at(t, [&](bool closed) { closed_ = closed; });
   return closed_ != before;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/block.hpp"
+#include "engine/schedule.hpp"
 #include "grid/network.hpp"
 
 namespace tcsim::grid {
@@ -21,7 +22,7 @@ class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
   void initialise(double*, double*) override {}
 
   // Breaker commands: closed = false opens the branch at t.
-  void add_switching(double t, bool closed) { switching_.push_back({t, closed}); }
+  void add_switching(double t, bool closed) { switching_.add(t, closed); }
   double next_event_time(double t) const override;
   bool on_time_event(double t, double* y, double* yp) override;
   bool closed() const { return closed_; }
@@ -42,15 +43,11 @@ class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
   void signals(double t, const double* y, const double* yp, double* out) const override;
 
  private:
-  struct Switching {
-    double t;
-    bool closed;
-  };
   Branch branch_;
   std::string from_id_, to_id_;
   double s_base_mva_;
   bool closed_;
-  std::vector<Switching> switching_;
+  engine::Schedule<bool> switching_;  // breaker commands: closed or not
 };
 
 }  // namespace tcsim::grid

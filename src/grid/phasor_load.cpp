@@ -34,22 +34,13 @@ void PhasorLoad::initialise(double* y, double*) {
   low_voltage_ = std::hypot(y[var_[0]], y[var_[1]]) < vth_;
 }
 
-double PhasorLoad::next_event_time(double t) const {
-  double next = engine::kNever;
-  for (const auto& s : steps_)
-    if (s.t > t && s.t < next) next = s.t;
-  return next;
-}
+double PhasorLoad::next_event_time(double t) const { return steps_.next_after(t); }
 
 bool PhasorLoad::on_time_event(double t, double*, double*) {
-  bool changed = false;
-  for (const auto& s : steps_)
-    if (s.t == t) {
-      p0_ += s.dp;
-      q0_ += s.dq;
-      changed = true;
-    }
-  return changed;
+  return steps_.apply_at(t, [&](std::complex<double> ds) {
+    p0_ += ds.real();
+    q0_ += ds.imag();
+  });
 }
 
 void PhasorLoad::roots(double, const double* y, const double*, double* g) const {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/block.hpp"
+#include "engine/schedule.hpp"
 #include "io/case_spec.hpp"
 
 namespace tcsim::grid {
@@ -27,7 +28,7 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
   void initialise(double* y, double* yp) override;
 
   // At t, P0 and Q0 change by dp_pu, dq_pu (system base): a step, or -P0 for a rejection.
-  void add_step(double t, double dp_pu, double dq_pu) { steps_.push_back({t, dp_pu, dq_pu}); }
+  void add_step(double t, double dp_pu, double dq_pu) { steps_.add(t, {dp_pu, dq_pu}); }
   double next_event_time(double t) const override;
   bool on_time_event(double t, double* y, double* yp) override;
 
@@ -62,16 +63,13 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
     if (low_voltage_) return m.z * v2 / (v0_ * v0_) + (m.i * vth_ / v0_ + m.p) * v2 / (vth_ * vth_);
     return m.z * v2 / (v0_ * v0_) + m.i * v / v0_ + m.p;
   }
-  struct Step {
-    double t, dp, dq;
-  };
   std::string bus_;
   double p0_, q0_, v0_;
   io::ZipSpec pm_, qm_;
   double vth_;
   double s_base_;
   bool low_voltage_ = false;
-  std::vector<Step> steps_;
+  engine::Schedule<std::complex<double>> steps_;  // changes of P0 + jQ0, pu
 };
 
 }  // namespace tcsim::grid

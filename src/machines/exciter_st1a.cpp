@@ -148,21 +148,10 @@ bool ExciterST1A::settle_modes(double, const double* y, const double*) {
   return changed;
 }
 
-double ExciterST1A::next_event_time(double t) const {
-  double next = engine::kNever;
-  for (const auto& s : steps_)
-    if (s.t > t) next = std::min(next, s.t);
-  return next;
-}
+double ExciterST1A::next_event_time(double t) const { return steps_.next_after(t); }
 
 bool ExciterST1A::on_time_event(double t, double*, double*) {
-  bool changed = false;
-  for (const auto& s : steps_)
-    if (s.t == t) {
-      vref_ += s.delta;
-      changed = true;
-    }
-  return changed;
+  return steps_.apply_at(t, [&](double delta) { vref_ += delta; });
 }
 
 void ExciterST1A::signal_names(std::vector<std::string>& names) const {

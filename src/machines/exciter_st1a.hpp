@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "engine/block.hpp"
+#include "engine/schedule.hpp"
 #include "machines/exciter_st1a_params.hpp"
 #include "machines/exciter_governor_limits.hpp"
 
@@ -69,7 +70,7 @@ class ExciterST1A : public engine::Block<ExciterST1A, 10, 6> {
   void signal_names(std::vector<std::string>& names) const override;
   void signals(double t, const double* y, const double* yp, double* out) const override;
 
-  void add_vref_step(double t, double delta_pu) { steps_.push_back({t, delta_pu}); }
+  void add_vref_step(double t, double delta_pu) { steps_.add(t, delta_pu); }
   double vref() const { return vref_; }
   const ST1AParams& params() const { return p_; }
   Lim vi_mode() const { return vi_.mode; }
@@ -99,10 +100,7 @@ class ExciterST1A : public engine::Block<ExciterST1A, 10, 6> {
   StaticClamp vi_, va_st_, efd_;
   NonWindup va_nw_;
   bool klr_on_ = false;
-  struct Step {
-    double t, delta;
-  };
-  std::vector<Step> steps_;
+  engine::Schedule<double> steps_;  // set-point steps, pu
 };
 
 template <class S>

@@ -95,21 +95,10 @@ bool GovernorHydro::settle_modes(double, const double* y, const double*) {
   return changed;
 }
 
-double GovernorHydro::next_event_time(double t) const {
-  double next = engine::kNever;
-  for (const auto& s : steps_)
-    if (s.t > t) next = std::min(next, s.t);
-  return next;
-}
+double GovernorHydro::next_event_time(double t) const { return steps_.next_after(t); }
 
 bool GovernorHydro::on_time_event(double t, double*, double*) {
-  bool changed = false;
-  for (const auto& s : steps_)
-    if (s.t == t) {
-      Pref_ += s.delta;
-      changed = true;
-    }
-  return changed;
+  return steps_.apply_at(t, [&](double delta) { Pref_ += delta; });
 }
 
 void GovernorHydro::signal_names(std::vector<std::string>& names) const {

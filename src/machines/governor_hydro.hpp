@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "engine/block.hpp"
+#include "engine/schedule.hpp"
 #include "machines/governor_hydro_params.hpp"
 #include "machines/exciter_governor_limits.hpp"
 
@@ -56,7 +57,7 @@ class GovernorHydro : public engine::Block<GovernorHydro, 7, 6> {
   void signal_names(std::vector<std::string>& names) const override;
   void signals(double t, const double* y, const double* yp, double* out) const override;
 
-  void add_pref_step(double t, double delta_pu) { steps_.push_back({t, delta_pu}); }
+  void add_pref_step(double t, double delta_pu) { steps_.add(t, delta_pu); }
   double pref() const { return Pref_; }
   Lim velocity_mode() const { return vel_.mode; }
   Lim gate_mode() const { return pi_.mode; }
@@ -73,10 +74,7 @@ class GovernorHydro : public engine::Block<GovernorHydro, 7, 6> {
   HygovParams p_;
   double Pref_ = 0;
   StaticClamp vel_, pi_;
-  struct Step {
-    double t, delta;
-  };
-  std::vector<Step> steps_;
+  engine::Schedule<double> steps_;  // set-point steps, pu
 };
 
 template <class S>

@@ -96,21 +96,10 @@ bool GovernorSteam::settle_modes(double, const double* y, const double*) {
   return changed;
 }
 
-double GovernorSteam::next_event_time(double t) const {
-  double next = engine::kNever;
-  for (const auto& s : steps_)
-    if (s.t > t) next = std::min(next, s.t);
-  return next;
-}
+double GovernorSteam::next_event_time(double t) const { return steps_.next_after(t); }
 
 bool GovernorSteam::on_time_event(double t, double*, double*) {
-  bool changed = false;
-  for (const auto& s : steps_)
-    if (s.t == t) {
-      P0_ += s.delta;
-      changed = true;
-    }
-  return changed;
+  return steps_.apply_at(t, [&](double delta) { P0_ += delta; });
 }
 
 void GovernorSteam::signal_names(std::vector<std::string>& names) const {

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "engine/block.hpp"
+#include "engine/schedule.hpp"
 #include "machines/governor_steam_params.hpp"
 #include "machines/exciter_governor_limits.hpp"
 
@@ -58,7 +59,7 @@ class GovernorSteam : public engine::Block<GovernorSteam, 8, 7> {
   void signal_names(std::vector<std::string>& names) const override;
   void signals(double t, const double* y, const double* yp, double* out) const override;
 
-  void add_pref_step(double t, double delta_pu) { steps_.push_back({t, delta_pu}); }
+  void add_pref_step(double t, double delta_pu) { steps_.add(t, delta_pu); }
   double pref() const { return P0_; }
   Lim rate_mode() const { return rate_.mode; }
   Lim gate_mode() const { return gate_.mode; }
@@ -75,10 +76,7 @@ class GovernorSteam : public engine::Block<GovernorSteam, 8, 7> {
   double P0_ = 0;
   StaticClamp rate_;
   NonWindup gate_;
-  struct Step {
-    double t, delta;
-  };
-  std::vector<Step> steps_;
+  engine::Schedule<double> steps_;  // set-point steps, pu
 };
 
 template <class S>
