@@ -2,9 +2,12 @@
 // two lead-lag stages and output limits, the structure of Kundur's PSS (Fig. 12.13) and of the
 // paper's conventional TCSC supplementary controller. Header-only for the case loader.
 //
-// Documented example, the paper's tuned TCSC controller (Rai et al. 2013, Appendix) is given in
-// cases/ once the TCSC lands; Kundur Example 12.6's PSS: K = 20, Tw = 10 s, T1 = 0.05 s,
-// T2 = 0.02 s, T3 = 3 s, T4 = 5.4 s, output ±0.2 pu.
+// Documented examples:
+// - the paper's simplex-optimised TCSC supplementary controller (Rai et al. 2013, Appendix; input
+//   the 7-9 tie-line power deviation, output ΔkB): K = 0.057, Tw = 1 s, T1 = T3 = 0.17072 s,
+//   T2 = T4 = 3.2925 s (its case file comes with the TCSC);
+// - Kundur Example 12.6's PSS (cases/kundur_two_area/st1a_pss.yaml): K = 20, Tw = 10 s,
+//   T1 = 0.05 s, T2 = 0.02 s, T3 = 3 s, T4 = 5.4 s, output ±0.05 pu.
 #pragma once
 
 #include "io/fields.hpp"

@@ -102,3 +102,30 @@ TEST(Disturbances, FaultDurationInCyclesIsExact) {
   EXPECT_LT(r.at(1.1, "bus.8.v_pu", false), 1e-3);  // 6 cycles at 60 Hz end at exactly 1.1 s
   EXPECT_GT(r.at(1.1, "bus.8.v_pu"), 0.5);
 }
+
+TEST(Governors, LoadStepSettlesOnTheDroopLine) {
+  const auto spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/kundur_two_area/load_step_governors.yaml");
+  auto m = app::build_model(spec);
+  app::Recorder rec(*m.system, {"gen.*.omega_pu", "governor.*.pm_pu"});
+  engine::Simulator sim(*m.system, {.rtol = 1e-6, .atol = 1e-8, .record_dt = 0.1});
+  const auto res = sim.run(0.0, spec.simulation.t_end, m.y0, m.yp0, rec.observer());
+  ASSERT_TRUE(res.ok) << res.message;
+  const auto& ts = rec.series();
+  const auto& first = ts.rows.front();
+  const auto& last = ts.rows.back();
+  const double R = 0.04, S = 900;  // the case's droop and machine rating
+  double dpm_total_mw = 0;
+  for (const char* g : {"G1", "G2", "G3", "G4"}) {
+    const double dw = last[ts.column(std::string("gen.") + g + ".omega_pu")] - 1.0;
+    const int jp = ts.column(std::string("governor.") + g + ".pm_pu");
+    const double dpm = last[jp] - first[jp];
+    // Steady state of the GE governor (T2 = 0): valve = P0 - dw/R, and the turbine passes it on.
+    EXPECT_NEAR(dpm, -dw / R, 0.01 * std::fabs(dw / R)) << g;
+    dpm_total_mw += dpm * S;
+  }
+  // System droop: the common frequency falls by about dP / sum(S/R) (100 MW over 4 x 900 MVA at
+  // 4 %); the load's voltage dependence and the change of losses shift it by a few percent.
+  const double dw = last[ts.column("gen.G1.omega_pu")] - 1.0;
+  EXPECT_NEAR(dw, -100.0 / (4 * S / R), 0.05 * 100.0 / (4 * S / R));
+  EXPECT_NEAR(dpm_total_mw, 100.0, 5.0);
+}
