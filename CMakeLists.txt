@@ -9,7 +9,6 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 
-option(TCSIM_FUZZ "Build the libFuzzer target for the case loader (needs clang)" OFF)
 
 # All dependencies come from Debian packages (tools/setup.sh installs them).
 find_package(SUNDIALS 6 REQUIRED COMPONENTS ida sunlinsolklu sunmatrixsparse nvecserial)
