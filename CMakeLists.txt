@@ -15,9 +15,9 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS ida sunlinsolklu sunmatrixsparse nve
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
-find_package(CLI11 QUIET)
+find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark QUIET)
+find_package(benchmark REQUIRED)
 
 # Designated initialisers ({.min = 0, .doc = ...}) leave the other fields at their defaults on
 # purpose; GCC 12 warns about that under -Wextra.
@@ -58,15 +58,10 @@ target_link_libraries(tcsim_core INTERFACE tcsim_app)
 
 add_executable(tcsim src/app/main.cpp)
 target_compile_options(tcsim PRIVATE ${TCSIM_WARNINGS})
-target_link_libraries(tcsim PRIVATE tcsim_core)
-if(CLI11_FOUND)
-  target_link_libraries(tcsim PRIVATE CLI11::CLI11)
-endif()
+target_link_libraries(tcsim PRIVATE tcsim_core CLI11::CLI11)
 set_target_properties(tcsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()
 add_subdirectory(tests)
 include(cmake/fuzz.cmake)
-if(benchmark_FOUND)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)
