@@ -92,6 +92,10 @@ class Component {
   // After re-initialisation: re-check modes against the new consistent point (e.g. a limiter that
   // the jump pushed back inside its band). Returns true if a mode changed.
   virtual bool settle_modes(double /*t*/, const double* /*y*/, const double* /*yp*/) { return false; }
+  // Staged recovery when no consistent point can be found after an event: switch to the mode
+  // most likely to have an algebraic solution (a load to constant impedance). Returns true if a
+  // mode changed; settle_modes() later returns the component to its normal mode where it can.
+  virtual bool relax_for_consistency() { return false; }
   // Timed events (fault on/off, breaker command, controller sample): next instant strictly after t.
   virtual double next_event_time(double /*t*/) const { return kNever; }
   // Called at an instant returned by next_event_time; returns true if the equations changed.

@@ -213,12 +213,25 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
   std::vector<int> rootsfound(std::max(1, m.sys.num_roots()));
 
   // After an event changed the equations: re-initialise, make consistent, re-check modes.
+  std::vector<double> y_event(yv.size()), yp_event(ypv.size());
   auto restart = [&](double te) -> bool {
+    bool relaxed = false;
+    m.store(y_event, yp_event);
     double t_next = std::min({t_end, m.sys.next_event_time(te), t0 + (k_rec)*dt});
     if (t_next <= te) t_next = te + 1e-3;
     for (int pass = 0; pass < m.opt.max_mode_iterations; ++pass) {
       m.init_ida(te);
-      const std::string err = m.calc_ic(te, t_next);
+      std::string err = m.calc_ic(te, t_next);
+      // Staged recovery (after Dynawo): once, retry from the pre-event point with every
+      // component in its most solvable mode, e.g. loads at constant impedance.
+      if (!err.empty() && !relaxed) {
+        relaxed = true;
+        m.load(y_event, yp_event);
+        if (m.sys.relax_for_consistency()) {
+          m.init_ida(te);
+          err = m.calc_ic(te, t_next);
+        }
+      }
       if (!err.empty()) {
         res.ok = false;
         res.message = fmt::format("consistent initialisation after the event at t = {:.6f} s failed: {}\n{}",

@@ -158,6 +158,12 @@ bool System::settle_modes(double t, const double* y, const double* yp) {
   return changed;
 }
 
+bool System::relax_for_consistency() {
+  bool changed = false;
+  for (auto& c : comps_) changed = c->relax_for_consistency() || changed;
+  return changed;
+}
+
 double System::next_event_time(double t) const {
   double next = kNever;
   for (const auto& c : comps_) next = std::min(next, c->next_event_time(t));

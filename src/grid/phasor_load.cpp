@@ -61,6 +61,12 @@ bool PhasorLoad::settle_modes(double, const double* y, const double*) {
   return changed;
 }
 
+bool PhasorLoad::relax_for_consistency() {
+  const bool changed = !low_voltage_;
+  low_voltage_ = true;
+  return changed;
+}
+
 void PhasorLoad::signal_names(std::vector<std::string>& names) const {
   names.push_back(name() + ".p_mw");
   names.push_back(name() + ".q_mvar");

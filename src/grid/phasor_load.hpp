@@ -36,6 +36,7 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
   bool settle_modes(double t, const double* y, const double* yp) override;
+  bool relax_for_consistency() override;
 
   template <class S>
   void eval(double, const S* x, const S*, S* f) const {

@@ -129,3 +129,18 @@ TEST(Governors, LoadStepSettlesOnTheDroopLine) {
   EXPECT_NEAR(dw, -100.0 / (4 * S / R), 0.05 * 100.0 / (4 * S / R));
   EXPECT_NEAR(dpm_total_mw, 100.0, 5.0);
 }
+
+TEST(Disturbances, TripIntoVoltageCollapseRecoversThroughConstantImpedanceLoads) {
+  // Opening L9_10 leaves the 1767 MW load at bus 9 fed over the 220 km corridor from area 1: with
+  // constant-current P there is no network solution at the trip instant. The restart retries with
+  // loads at constant impedance; LD9 stays there (its bus collapses below the 0.7 pu threshold),
+  // LD7 returns to its normal characteristic.
+  auto r = run_with("{id: T, type: branch_trip, branch: L9_10, t_s: 0.5}", {"bus.9.v_pu", "bus.7.v_pu", "load.LD9.p_mw"});
+  ASSERT_TRUE(r.result.ok) << r.result.message;
+  const double v9 = r.at(0.5, "bus.9.v_pu"), v9_0 = r.at(0.5, "bus.9.v_pu", false);
+  EXPECT_LT(v9, 0.7);
+  EXPECT_GT(r.at(0.5, "bus.7.v_pu"), 0.7);
+  // Constant impedance from the threshold down: P = P0 (Vth/V0) (V/Vth)^2 for the I part.
+  const double vth = 0.7;
+  EXPECT_NEAR(r.at(0.5, "load.LD9.p_mw"), 1767.0 * (vth / v9_0) * (v9 / vth) * (v9 / vth), 1e-6);
+}
