@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "app/generator_builder.hpp"
 #include "control/registry.hpp"
+#include "grid/branch_meter.hpp"
 #include "grid/bus_fault.hpp"
 #include "grid/phasor_branch.hpp"
 #include "grid/phasor_bus.hpp"
@@ -95,6 +97,19 @@ std::map<std::string, std::string> controller_actuators(const io::CaseSpec& spec
   return vs;
 }
 
+// A controller measuring a branch flow (input "line.<id>.p" or "xfmr.<id>.p") gets a meter.
+void add_meters(const io::CaseSpec& spec, engine::System& sys, const Registry& reg) {
+  std::set<std::string> metered;
+  for (const auto& c : spec.controllers) {
+    const std::string& in = c.input;
+    const auto dot1 = in.find('.'), dot2 = in.rfind('.');
+    if (dot1 == std::string::npos || dot2 == dot1 || in.substr(dot2) != ".p") continue;
+    const auto it = reg.branches.find(in.substr(dot1 + 1, dot2 - dot1 - 1));
+    if (it == reg.branches.end() || it->second->kind() != in.substr(0, dot1)) continue;
+    if (metered.insert(it->first).second) sys.emplace<grid::BranchPowerMeter>(*it->second);
+  }
+}
+
 void add_controllers(const io::CaseSpec& spec, engine::System& sys) {
   for (const auto& c : spec.controllers) {
     if (c.input.empty() && c.type != "none") bad(c.where, "input", "required: the measured variable, e.g. gen.G1.omega");
@@ -116,7 +131,8 @@ void finalise_with_locations(const io::CaseSpec& spec, engine::System& sys) {
     const std::string what = e.what();
     for (const auto& c : spec.controllers)
       if (what.rfind("ctrl." + c.id + ":", 0) == 0)
-        bad(c.where, "input", fmt::format("no variable '{}' in this model (e.g. gen.<id>.omega)", c.input));
+        bad(c.where, "input",
+            fmt::format("no variable '{}' in this model (e.g. gen.<id>.omega, line.<id>.p)", c.input));
     throw;
   }
 }
@@ -145,6 +161,7 @@ Model build_model(const io::CaseSpec& spec) {
     reg.loads[ld.id] = &sys.emplace<grid::PhasorLoad>(ld.id, m.net.buses[ld.bus].id, ld.s, std::abs(m.pf.v[ld.bus]),
                                                        ld.p_model, ld.q_model, ld.v_threshold_pu, S);
   GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, controller_actuators(spec));
+  add_meters(spec, sys, reg);
   add_controllers(spec, sys);
   for (const auto& d : spec.disturbances) add_disturbance(d, spec, sys, reg, gens);
 

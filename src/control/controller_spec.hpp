@@ -15,7 +15,7 @@ namespace tcsim::control {
 struct ControllerSpec {
   std::string id;
   std::string type = "none";
-  std::string input;     // engine variable, e.g. gen.G1.omega; or plant.y in the plant case
+  std::string input;     // engine variable, e.g. gen.G1.omega or line.L7_8.p; plant.y in the plant case
   std::string actuator;  // e.g. gen.G1.vs (exciter supplementary input); or plant.u
   double input_scale = 1.0;
   std::optional<LeadLagParams> lead_lag;
@@ -26,7 +26,7 @@ struct ControllerSpec {
     v.text("id", id, {.doc = "controller id; its signals are ctrl.<id>.*"});
     v.text("type", type, {.def = std::string("none"), .choices = {"none", "lead_lag", "pole_shift"},
                           .doc = "controller model"});
-    v.text("input", input, {.def = std::string(""), .doc = "measured variable (its deviation from t = 0 is the input)"});
+    v.text("input", input, {.def = std::string(""), .doc = "measured variable, e.g. gen.G1.omega or line.L7_8.p (pu); its deviation from t = 0 is the input"});
     v.text("actuator", actuator, {.def = std::string(""), .doc = "what the output drives: gen.<id>.vs or plant.u"});
     v.num("input_scale", input_scale, {.def = 1.0, .doc = "input multiplier (e.g. unit conversion)"});
     v.optional("lead_lag", lead_lag, "lead_lag parameters");

@@ -29,15 +29,23 @@ class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
 
   template <class S>
   void eval(double, const S* x, const S*, S* f) const {
-    if (!closed_) return;
-    // Complex products written out in real arithmetic (AD scalars do not mix with std::complex).
-    const S &vfr = x[0], &vfi = x[1], &vtr = x[2], &vti = x[3];
-    const auto& b = branch_;
-    f[0] = b.y_ff.real() * vfr - b.y_ff.imag() * vfi + b.y_ft.real() * vtr - b.y_ft.imag() * vti;
-    f[1] = b.y_ff.real() * vfi + b.y_ff.imag() * vfr + b.y_ft.real() * vti + b.y_ft.imag() * vtr;
-    f[2] = b.y_tf.real() * vfr - b.y_tf.imag() * vfi + b.y_tt.real() * vtr - b.y_tt.imag() * vti;
-    f[3] = b.y_tf.real() * vfi + b.y_tf.imag() * vfr + b.y_tt.real() * vti + b.y_tt.imag() * vtr;
+    if (closed_) currents(branch_, x, f);
   }
+
+  // Branch-end currents [I_from re, im, I_to re, im] drawn from the buses, for bus voltages
+  // v = [V_from re, im, V_to re, im]; complex products written out in real arithmetic (AD scalars
+  // do not mix with std::complex).
+  template <class S>
+  static void currents(const Branch& b, const S* v, S* i) {
+    const S &vfr = v[0], &vfi = v[1], &vtr = v[2], &vti = v[3];
+    i[0] = b.y_ff.real() * vfr - b.y_ff.imag() * vfi + b.y_ft.real() * vtr - b.y_ft.imag() * vti;
+    i[1] = b.y_ff.real() * vfi + b.y_ff.imag() * vfr + b.y_ft.real() * vti + b.y_ft.imag() * vtr;
+    i[2] = b.y_tf.real() * vfr - b.y_tf.imag() * vfi + b.y_tt.real() * vtr - b.y_tt.imag() * vti;
+    i[3] = b.y_tf.real() * vfi + b.y_tf.imag() * vfr + b.y_tt.real() * vti + b.y_tt.imag() * vtr;
+  }
+  const Branch& data() const { return branch_; }
+  const std::string& from_bus() const { return from_id_; }
+  const std::string& to_bus() const { return to_id_; }
 
   void signal_names(std::vector<std::string>& names) const override;
   void signals(double t, const double* y, const double* yp, double* out) const override;

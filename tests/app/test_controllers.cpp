@@ -6,7 +6,10 @@
 
 #include "analysis/modal.hpp"
 #include "app/model_builder.hpp"
+#include "app/recorder.hpp"
 #include "cli_helpers.hpp"
+#include "engine/jacobian_check.hpp"
+#include "engine/simulator.hpp"
 #include "io/case_loader.hpp"
 #include "io/timeseries.hpp"
 
@@ -110,4 +113,28 @@ TEST(ControllerErrors, NameTheControllerAndField) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("pole_shift"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/o1"));
+}
+
+TEST(BranchMeter, TieLineFlowIsAControllerInput) {
+  // A lead-lag measuring the 7-8 tie flow (pu, scaled to MW) with a negligible gain, so the loop
+  // hardly acts: its recorded input must equal the deviation of the line's own p_mw signal.
+  const std::string base = std::string(TCSIM_SOURCE_DIR) + "/cases/kundur_two_area/fault.yaml";
+  auto spec = io::load_case(base, {"controllers=[{id: tie, type: lead_lag, input: line.L7_8.p, input_scale: 100, "
+                                   "actuator: gen.G1.vs, lead_lag: {K: 1.0e-6}}]",
+                                   "simulation.t_end=3"});
+  auto m = app::build_model(spec);
+  const auto chk = engine::check_jacobian(*m.system, 0.0, m.y0, m.yp0, 5.0);
+  EXPECT_LT(chk.max_rel_error, 1e-6) << chk.str(*m.system);
+  app::Recorder rec(*m.system, {"line.L7_8.p_mw", "ctrl.tie.input"});
+  engine::Simulator sim(*m.system, {.rtol = 1e-6, .atol = 1e-8, .record_dt = 0.01});
+  const auto res = sim.run(0.0, 3.0, m.y0, m.yp0, rec.observer());
+  ASSERT_TRUE(res.ok) << res.message;
+  const auto& ts = rec.series();
+  const double p0 = ts.rows[0][ts.column("line.L7_8.p_mw")];
+  EXPECT_NEAR(p0, 400.3, 0.1);
+  double worst = 0;
+  for (const auto& row : ts.rows)
+    worst = std::max(worst, std::fabs(row[ts.column("ctrl.tie.input")] - (row[ts.column("line.L7_8.p_mw")] - p0)));
+  // The meter is an algebraic variable solved to the integrator's tolerance (rtol 1e-6 of ~4 pu).
+  EXPECT_LT(worst, 10 * 1e-6 * p0);
 }
