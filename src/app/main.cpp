@@ -38,6 +38,16 @@ int main(int argc, char** argv) {
   ps->add_option("--alpha", alpha, "pole-shift factor")->required();
   ps->add_flag("--json", json, "print JSON: F, G, open_loop_poles, closed_loop_poles");
 
+  PronyJob pj;
+  auto* pr = cli.add_subcommand("prony", "damped modes of a recorded signal (Prony / matrix pencil): prony.csv");
+  pr->add_option("csv", pj.csv, "a timeseries.csv")->required();
+  pr->add_option("--signal", pj.signal, "column to analyse, e.g. line.L7_8.p_mw")->required();
+  pr->add_option("--t0", pj.t0, "window start, s");
+  pr->add_option("--t1", pj.t1, "window end, s (default: end of the recording)");
+  pr->add_option("--dt", pj.dt, "resampling step, s (default: the recording's)");
+  pr->add_option("--order", pj.order, "number of exponentials (default: chosen from the singular values)");
+  pr->add_option("--out", pj.out, "output file (default: prony.csv beside the input)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +59,7 @@ int main(int argc, char** argv) {
     if (*validate) return validate_job(opt);
     if (*pf) return powerflow_job(opt);
     if (*eig) return eig_job(opt);
+    if (*pr) return prony_job(pj);
     if (*ps) {
       try {
         fmt::print("{}\n", json ? tcsim::control::design_report_json(a, b, alpha)

@@ -11,6 +11,7 @@
 
 #include "app/model_builder.hpp"
 #include "analysis/modal.hpp"
+#include "analysis/prony.hpp"
 #include "app/recorder.hpp"
 #include "control/third_order_plant.hpp"
 #include "engine/simulator.hpp"
@@ -287,6 +288,46 @@ int eig_job(const JobOptions& o) {
     fmt::print("{} states, linearised and solved in {:.3f} s -> {}/modes.csv, {}/states.csv\n", modes.states.size(),
                wall, out, out);
   }
+  return kOk;
+}
+
+int prony_job(const PronyJob& j) {
+  io::TimeSeries ts;
+  try {
+    ts = io::read_csv(j.csv);
+  } catch (const std::exception& e) {
+    print_errors({e.what()});
+    return kBadInput;
+  }
+  if (ts.column(j.signal) < 0) {
+    print_errors({fmt::format("{}: no column '{}'", j.csv, j.signal)});
+    return kBadInput;
+  }
+  if (ts.t.size() < 8) {
+    print_errors({fmt::format("{}: too few rows for a Prony fit", j.csv)});
+    return kBadInput;
+  }
+  const double t1 = j.t1 > j.t0 ? j.t1 : ts.t.back();
+  analysis::PronyResult fit;
+  try {
+    const auto sig = analysis::resample_uniform(ts, j.signal, j.t0, t1, j.dt);
+    fit = analysis::prony(sig, {.order = j.order});
+  } catch (const std::exception& e) {
+    print_errors({fmt::format("{}: {}: {}", j.csv, j.signal, e.what())});
+    return kBadInput;
+  }
+  std::string csv = "freq_hz,damping_pct,real,imag,amplitude,phase_rad,energy\n";
+  std::string table = fmt::format("{} [{:.3f}, {:.3f}] s: {} exponentials, SNR {:.1f} dB\n", j.signal, j.t0, t1,
+                                  fit.order, fit.snr_db);
+  table += "   freq Hz   damp %    real 1/s   amplitude\n";
+  for (const auto& m : fit.modes) {
+    csv += fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", m.freq_hz, m.damping_pct, m.real,
+                       m.imag, m.amplitude, m.phase, m.energy);
+    table += fmt::format("  {:8.4f} {:8.2f} {:11.4f} {:11.4g}\n", m.freq_hz, m.damping_pct, m.real, m.amplitude);
+  }
+  const std::string out = j.out.empty() ? (fs::path(j.csv).parent_path() / "prony.csv").string() : j.out;
+  io::write_file_atomic(out, csv);
+  fmt::print("{}-> {}\n", table, out);
   return kOk;
 }
 

@@ -21,4 +21,14 @@ int validate_job(const JobOptions& o);   // tcsim validate
 int powerflow_job(const JobOptions& o);  // tcsim powerflow
 int eig_job(const JobOptions& o);        // tcsim eig: modes.csv, states.csv, mode table
 
+struct PronyJob {
+  std::string csv;     // a timeseries.csv
+  std::string signal;  // its column
+  double t0 = 0, t1 = 0;  // window, s (t1 <= t0: to the end)
+  double dt = 0;          // resampling step, s (0: the recording's)
+  int order = 0;          // number of exponentials (0: automatic)
+  std::string out;        // prony.csv goes here ("" = next to the input)
+};
+int prony_job(const PronyJob& j);  // tcsim prony: modes of a recorded signal
+
 }  // namespace tcsim::app

@@ -1,6 +1,7 @@
 // End-to-end: the tcsim binary on real case files, checking outputs and exit codes.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "cli_helpers.hpp"
@@ -75,4 +76,18 @@ TEST(Cli, UsageErrorsExitOne) {
   EXPECT_EQ(run_cli("frobnicate x.yaml").code, 1);
   EXPECT_EQ(run_cli("run").code, 1);
   EXPECT_EQ(run_cli("--help").code, 0);
+}
+
+TEST(Cli, PronyOfTheFaultResponseFindsTheInterAreaMode) {
+  const std::string out = fresh_dir("prony_fault");
+  ASSERT_EQ(run_cli("run cases/kundur_two_area/fault.yaml --quiet --out " + out).code, 0);
+  auto r = run_cli("prony " + out + "/timeseries.csv --signal line.L7_8.p_mw --t0 1.5 --dt 0.05");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto modes = tcsim::io::read_csv(out + "/prony.csv");  // first column freq_hz
+  bool found = false;
+  for (size_t k = 0; k < modes.t.size(); ++k)
+    // The linearisation of st1a.yaml puts the inter-area mode at 0.607 Hz, 0.3 % damping.
+    found = found || (std::fabs(modes.t[k] - 0.607) < 0.01 && std::fabs(modes.rows[k][0] - 0.3) < 0.3);
+  EXPECT_TRUE(found) << slurp(out + "/prony.csv");
+  EXPECT_EQ(run_cli("prony " + out + "/timeseries.csv --signal no.such.column").code, 1);
 }
