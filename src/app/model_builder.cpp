@@ -60,14 +60,11 @@ void add_disturbance(const io::DisturbanceSpec& d, const io::CaseSpec& spec, eng
   } else if (d.type == "load_step" || d.type == "load_rejection") {
     need(d.load, "load");
     auto* ld = reg.loads.at(d.load);
-    const io::LoadSpec* ls = nullptr;
-    for (const auto& l : spec.loads)
-      if (l.id == d.load) ls = &l;
     const double S = spec.base.s_mva;
     if (d.type == "load_step")
       ld->add_step(d.t_s, d.dp_mw / S, d.dq_mvar / S);
     else
-      ld->add_step(d.t_s, -d.fraction * ls->p_mw / S, -d.fraction * ls->q_mvar / S);
+      ld->add_rejection(d.t_s, d.fraction);
   } else if (d.type == "vref_step" || d.type == "pref_step") {
     need(d.generator, "generator");
     if (!gens.add_step(d.generator, d.type == "vref_step", d.t_s, d.delta_pu))

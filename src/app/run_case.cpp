@@ -4,6 +4,7 @@
 #include <fnmatch.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -122,6 +123,8 @@ constexpr double kInitTolerance = 1e-8;
 
 }  // namespace
 
+static std::optional<Model> build(const JobOptions& o, const io::CaseSpec& spec, int& code);
+
 // The plant bench of paper II-C: its one controller must be a pole-shift on plant.y -> plant.u.
 // Returns the bench, or prints why not.
 static std::optional<control::ThirdOrderPlantCase> plant_case(const io::CaseSpec& spec) {
@@ -197,15 +200,32 @@ int validate_job(const JobOptions& o) {
     fmt::print("{}: ok (plant case, 1 controller)\n", o.case_path);
     return kOk;
   }
-  try {
-    auto net = grid::build_network(*spec);
-    fmt::print("{}: ok ({} buses, {} branches, {} generators, {} loads, {} disturbances)\n", o.case_path,
-               net.buses.size(), net.branches.size(), net.generators.size(), net.loads.size(),
-               spec->disturbances.size());
-  } catch (const grid::NetworkError& e) {
-    print_errors({e.what()});
-    return kBadInput;
+  // A network without machine models is a power-flow case: check what `powerflow` needs.
+  const bool dynamic = std::all_of(spec->generators.begin(), spec->generators.end(),
+                                   [](const io::GeneratorSpec& g) { return g.machine.has_value(); });
+  if (!dynamic) {
+    try {
+      const auto net = grid::build_network(*spec);
+      grid::solve_power_flow(net);
+      fmt::print("{}: ok (power-flow case: {} buses, {} branches, {} generators without machine models)\n",
+                 o.case_path, net.buses.size(), net.branches.size(), net.generators.size());
+      return kOk;
+    } catch (const grid::NetworkError& e) {
+      print_errors({e.what()});
+      return kBadInput;
+    } catch (const grid::PowerFlowError& e) {
+      fmt::print(stderr, "error: {}: power flow: {}\n", o.case_path, e.what());
+      return kSimulationFailed;
+    }
   }
+  // Everything `run` checks before it integrates: network, power flow, every model's data,
+  // disturbances, controllers and the consistency of the initial point.
+  int code = kOk;
+  auto model = build(o, *spec, code);
+  if (!model) return code;
+  fmt::print("{}: ok ({} buses, {} branches, {} generators, {} loads, {} disturbances, {} controllers; {} variables)\n",
+             o.case_path, model->net.buses.size(), model->net.branches.size(), model->net.generators.size(),
+             model->net.loads.size(), spec->disturbances.size(), spec->controllers.size(), model->system->size());
   return kOk;
 }
 

@@ -75,7 +75,8 @@ struct Simulator::Impl {
     sunindextype* rowval = SUNSparseMatrix_IndexValues(J);
     std::copy(s.col_ptr().begin(), s.col_ptr().end(), colptr);
     std::copy(s.row_idx().begin(), s.row_idx().end(), rowval);
-    s.jacobian(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), 1.0, cj, SUNSparseMatrix_Data(J));
+    s.jacobian(t, N_VGetArrayPointer(yy), N_VGetArrayPointer(ypv), 1.0, cj,
+               SUNSparseMatrix_Data(J));
     return 0;
   }
 
@@ -100,7 +101,8 @@ struct Simulator::Impl {
   }
 
   void check(int flag, const char* what) {
-    if (flag < 0) throw std::runtime_error(fmt::format("{} failed: {} {}", what, flag_name(flag), last_error));
+    if (flag < 0)
+      throw std::runtime_error(fmt::format("{} failed: {} {}", what, flag_name(flag), last_error));
   }
 
   void init_ida(double t0) {
@@ -191,7 +193,14 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
   auto& m = *impl_;
   RunResult res;
   m.load(yv, ypv);
-  m.init_ida(t0);
+  try {
+    m.init_ida(t0);
+  } catch (const std::exception& e) {
+    res.ok = false;
+    res.message = e.what();
+    return res;
+  }
+  m.stats = {};  // this run's counters only (IDA's are current since the (re)initialisation above)
   const double dt = m.opt.record_dt;
   const long n_rec = static_cast<long>(std::floor((t_end - t0) / dt + 1e-9));
   long k_rec = 1;
@@ -199,6 +208,10 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
     if (obs.record) obs.record(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
   };
   double t = t0;
+  // One notion of "the same instant" for the record grid, timed events and roots.
+  auto same_instant = [](double a, double b) {
+    return std::fabs(a - b) <= 1e-10 * std::max(1.0, std::fabs(a));
+  };
   if (m.sys.settle_modes(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp))) {
     m.init_ida(t);
     const std::string err = m.calc_ic(t, t + 1e-3);
@@ -234,70 +247,85 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       }
       if (!err.empty()) {
         res.ok = false;
-        res.message = fmt::format("consistent initialisation after the event at t = {:.6f} s failed: {}\n{}",
-                                  te, err, m.residual_summary(te));
+        res.t_reached = te;
+        res.message =
+            fmt::format("consistent initialisation after the event at t = {:.6f} s failed: {}\n{}",
+                        te, err, m.residual_summary(te));
         return false;
       }
       if (!m.sys.settle_modes(te, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp))) return true;
     }
     res.ok = false;
-    res.message = fmt::format("modes did not settle after the event at t = {:.6f} s ({} passes)", te,
-                              m.opt.max_mode_iterations);
+    res.t_reached = te;
+    res.message = fmt::format("modes did not settle after the event at t = {:.6f} s ({} passes)",
+                              te, m.opt.max_mode_iterations);
     return false;
   };
 
-  while (t < t_end - 1e-12 * std::max(1.0, std::fabs(t_end))) {
-    const double t_rec = k_rec <= n_rec ? t0 + k_rec * dt : t_end;
-    const double t_stop = std::min(t_event, t_end);
-    IDASetStopTime(m.mem, t_stop);
-    const double tout = std::min(t_rec, t_stop);
-    double tret = t;
-    const int flag = IDASolve(m.mem, tout, &tret, m.y, m.yp, IDA_NORMAL);
-    if (obs.progress) obs.progress(tret);
-    if (flag < 0) {
-      res.ok = false;
-      res.t_reached = tret;
-      res.message = fmt::format("IDA failed at t = {:.6f} s: {}{}\nworst residual equations:\n{}", tret,
-                                flag_name(flag), m.last_error.empty() ? "" : " (" + m.last_error + ")",
-                                m.residual_summary(tret));
-      break;
-    }
-    t = tret;
-    if (flag == IDA_ROOT_RETURN) {
-      IDAGetRootInfo(m.mem, rootsfound.data());
-      record(t);  // the state just before the jump
-      bool changed = false;
-      for (int i = 0; i < m.sys.num_roots(); ++i)
-        if (rootsfound[i] != 0)
-          changed = m.sys.on_root(i, rootsfound[i], t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp)) ||
-                    changed;
-      ++m.stats.root_events;
-      if (changed) {
-        if (!restart(t)) break;
-        record(t);
+  try {
+    while (t < t_end - 1e-12 * std::max(1.0, std::fabs(t_end))) {
+      const double t_rec = k_rec <= n_rec ? t0 + k_rec * dt : t_end;
+      const double t_stop = std::min(t_event, t_end);
+      IDASetStopTime(m.mem, t_stop);
+      const double tout = std::min(t_rec, t_stop);
+      double tret = t;
+      const int flag = IDASolve(m.mem, tout, &tret, m.y, m.yp, IDA_NORMAL);
+      if (obs.progress) obs.progress(tret);
+      if (flag < 0) {
+        res.ok = false;
+        res.t_reached = tret;
+        res.message =
+            fmt::format("IDA failed at t = {:.6f} s: {}{}\nworst residual equations:\n{}", tret,
+                        flag_name(flag), m.last_error.empty() ? "" : " (" + m.last_error + ")",
+                        m.residual_summary(tret));
+        break;
       }
-      if (std::fabs(t - t_rec) <= 1e-12 * std::max(1.0, std::fabs(t))) ++k_rec;
-      continue;
-    }
-    const bool at_rec = std::fabs(t - t_rec) <= 1e-10 * std::max(1.0, std::fabs(t));
-    const bool at_event = std::fabs(t - t_event) <= 1e-10 * std::max(1.0, std::fabs(t));
-    // At an event, stamp everything with the event instant exactly, so its rows are not smeared
-    // by rounding of the record grid.
-    if (at_event) t = t_event;
-    if (at_rec) {
-      record(t);
-      ++k_rec;
-    }
-    if (at_event) {
-      if (!at_rec) record(t);
-      ++m.stats.time_events;
-      const bool changed = m.sys.on_time_event(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
-      t_event = m.sys.next_event_time(t);
-      if (changed) {
-        if (!restart(t)) break;
+      t = tret;
+      if (flag == IDA_ROOT_RETURN) {
+        IDAGetRootInfo(m.mem, rootsfound.data());
+        record(t);  // the state just before the jump
+        bool changed = false;
+        for (int i = 0; i < m.sys.num_roots(); ++i)
+          if (rootsfound[i] != 0)
+            changed = m.sys.on_root(i, rootsfound[i], t, N_VGetArrayPointer(m.y),
+                                    N_VGetArrayPointer(m.yp)) ||
+                      changed;
+        ++m.stats.root_events;
+        // A mode change may schedule a timed action (e.g. a valve firing a set delay later).
+        t_event = m.sys.next_event_time(t);
+        if (changed) {
+          if (!restart(t)) break;
+          record(t);
+        }
+        if (same_instant(t, t_rec)) ++k_rec;
+        continue;
+      }
+      const bool at_rec = same_instant(t, t_rec);
+      const bool at_event = same_instant(t, t_event);
+      // At an event, stamp everything with the event instant exactly, so its rows are not smeared
+      // by rounding of the record grid.
+      if (at_event) t = t_event;
+      if (at_rec) {
         record(t);
+        ++k_rec;
+      }
+      if (at_event) {
+        if (!at_rec) record(t);
+        ++m.stats.time_events;
+        const bool changed =
+            m.sys.on_time_event(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
+        t_event = m.sys.next_event_time(t);
+        if (changed) {
+          if (!restart(t)) break;
+          record(t);
+        }
       }
     }
+  } catch (const std::exception& e) {
+    // IDA refusing a re-initialisation is a solver failure like any other: report, keep results.
+    res.ok = false;
+    res.t_reached = t;
+    res.message = fmt::format("solver failure at t = {:.6f} s: {}", t, e.what());
   }
   if (res.ok) res.t_reached = t;
   m.collect_stats();

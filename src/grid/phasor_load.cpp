@@ -37,9 +37,9 @@ void PhasorLoad::initialise(double* y, double*) {
 double PhasorLoad::next_event_time(double t) const { return steps_.next_after(t); }
 
 bool PhasorLoad::on_time_event(double t, double*, double*) {
-  return steps_.apply_at(t, [&](std::complex<double> ds) {
-    p0_ += ds.real();
-    q0_ += ds.imag();
+  return steps_.apply_at(t, [&](const Change& c) {
+    p0_ = c.keep * p0_ + c.ds.real();
+    q0_ = c.keep * q0_ + c.ds.imag();
   });
 }
 

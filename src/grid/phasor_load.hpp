@@ -27,8 +27,10 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
   void connect(const engine::Layout& l) override;
   void initialise(double* y, double* yp) override;
 
-  // At t, P0 and Q0 change by dp_pu, dq_pu (system base): a step, or -P0 for a rejection.
-  void add_step(double t, double dp_pu, double dq_pu) { steps_.add(t, {dp_pu, dq_pu}); }
+  // At t, P0 and Q0 change by dp_pu, dq_pu (system base).
+  void add_step(double t, double dp_pu, double dq_pu) { steps_.add(t, {1.0, {dp_pu, dq_pu}}); }
+  // At t, a fraction of the load then connected is dropped (P0 and Q0 scale by 1 - fraction).
+  void add_rejection(double t, double fraction) { steps_.add(t, {1.0 - fraction, {0.0, 0.0}}); }
   double next_event_time(double t) const override;
   bool on_time_event(double t, double* y, double* yp) override;
 
@@ -70,7 +72,11 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
   double vth_;
   double s_base_;
   bool low_voltage_ = false;
-  engine::Schedule<std::complex<double>> steps_;  // changes of P0 + jQ0, pu
+  struct Change {
+    double keep;               // P0, Q0 scale by this first ...
+    std::complex<double> ds;   // ... then change by this (pu)
+  };
+  engine::Schedule<Change> steps_;
 };
 
 }  // namespace tcsim::grid

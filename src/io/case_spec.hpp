@@ -134,7 +134,7 @@ struct LoadSpec {
     v.num("q_mvar", q_mvar, {.def = 0.0, .doc = "reactive power, inductive positive"});
     v.sub("p_model", p_model, {.doc = "ZIP fractions of P (default constant power)"});
     v.sub("q_model", q_model, {.doc = "ZIP fractions of Q (default constant power)"});
-    v.num("v_threshold_pu", v_threshold_pu, {.def = 0.7, .min = 0, .max = 1, .doc = "below this, non-Z parts become constant Z"});
+    v.num("v_threshold_pu", v_threshold_pu, {.def = 0.7, .min = 0, .max = 1, .min_open = true, .doc = "below this, non-Z parts become constant Z"});
   }
 };
 

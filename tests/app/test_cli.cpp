@@ -91,3 +91,13 @@ TEST(Cli, PronyOfTheFaultResponseFindsTheInterAreaMode) {
   EXPECT_TRUE(found) << slurp(out + "/prony.csv");
   EXPECT_EQ(run_cli("prony " + out + "/timeseries.csv --signal no.such.column").code, 1);
 }
+
+TEST(Cli, ValidateChecksWhatRunChecks) {
+  const std::string dir = fresh_dir("validate_deep");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/nodur.yaml") << "extends: " << TCSIM_SOURCE_DIR << "/cases/kundur_two_area/st1a.yaml\n"
+                                     << "disturbances:\n  - {id: F, type: bus_fault, bus: \"8\", t_s: 1}\n";
+  auto r = run_cli("validate " + dir + "/nodur.yaml");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("nodur.yaml:3:5: disturbances[F].duration_s"), std::string::npos) << r.err;
+}

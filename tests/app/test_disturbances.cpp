@@ -144,3 +144,14 @@ TEST(Disturbances, TripIntoVoltageCollapseRecoversThroughConstantImpedanceLoads)
   const double vth = 0.7;
   EXPECT_NEAR(r.at(0.5, "load.LD9.p_mw"), 1767.0 * (vth / v9_0) * (v9 / vth) * (v9 / vth), 1e-6);
 }
+
+TEST(Disturbances, RejectionDropsTheLoadConnectedAtThatInstant) {
+  // +100 MW at 0.5 s, then the whole load rejected at 1 s: nothing of the step may remain.
+  auto r = run_with("{id: S, type: load_step, load: LD7, t_s: 0.5, dp_mw: 100}, "
+                    "{id: R, type: load_rejection, load: LD7, t_s: 1.0, fraction: 1.0}",
+                    {"load.LD7.p_mw"});
+  ASSERT_TRUE(r.result.ok) << r.result.message;
+  EXPECT_GT(r.at(1.0, "load.LD7.p_mw", false), 1000.0);
+  EXPECT_EQ(r.at(1.0, "load.LD7.p_mw"), 0.0);
+  EXPECT_EQ(r.at(2.0, "load.LD7.p_mw"), 0.0);
+}

@@ -442,3 +442,46 @@ TEST(Engine, SolverFailureReportsTimeAndKeepsResults) {
   EXPECT_NE(res.message.find("test.blowup.x"), std::string::npos) << res.message;
   EXPECT_GT(tr.t.size(), 80u);  // everything up to t ~ 0.9 was delivered
 }
+
+namespace {
+
+// x' = -x with an algebraic z^2 = c(t); c jumps from 1 to -1 at t = 0.5, after which no real z
+// exists: the re-initialisation must fail, say when, and keep what came before.
+class NoSolutionAfterEvent : public Block<NoSolutionAfterEvent, 2, 2> {
+ public:
+  NoSolutionAfterEvent() : Block("nosol") {}
+  std::string kind() const override { return "test"; }
+  void declare(Layout& l) override { declare_own(l, {{"x", VarType::Differential}, {"z", VarType::Algebraic}}); }
+  void connect(const Layout&) override {}
+  void initialise(double* y, double* yp) override {
+    y[var_[0]] = 1.0;
+    yp[var_[0]] = -1.0;
+    y[var_[1]] = 1.0;
+  }
+  template <class S>
+  void eval(double, const S* x, const S* xp, S* f) const {
+    f[0] = xp[0] + x[0];
+    f[1] = x[1] * x[1] - c_;
+  }
+  double next_event_time(double t) const override { return t < 0.5 ? 0.5 : kNever; }
+  bool on_time_event(double, double*, double*) override {
+    c_ = -1.0;
+    return true;
+  }
+  double c_ = 1.0;
+};
+
+}  // namespace
+
+TEST(Engine, FailedReinitialisationReportsTheEventTime) {
+  System sys;
+  sys.emplace<NoSolutionAfterEvent>();
+  Trace tr;
+  auto res = simulate(sys, 1.0, tr, {.rtol = 1e-8, .atol = 1e-10, .record_dt = 0.1});
+  EXPECT_FALSE(res.ok);
+  EXPECT_EQ(res.t_reached, 0.5);
+  EXPECT_NE(res.message.find("after the event at t = 0.500000 s"), std::string::npos) << res.message;
+  EXPECT_NE(res.message.find("test.nosol.z"), std::string::npos) << res.message;
+  EXPECT_EQ(tr.t.back(), 0.5);  // rows up to the event were delivered
+  EXPECT_NEAR(tr.y.back()[0], std::exp(-0.5), 1e-6);
+}
