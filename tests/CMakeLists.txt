@@ -24,3 +24,8 @@ foreach(_dir ${_layers})
     endif()
   endif()
 endforeach()
+
+# Machine tests put their machines on real phasor buses.
+if(TARGET test_machines)
+  target_link_libraries(test_machines PRIVATE tcsim_grid)
+endif()

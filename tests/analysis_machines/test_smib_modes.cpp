@@ -32,26 +32,6 @@ namespace {
 
 constexpr double kSsys = 100.0, kF = 60.0, kWs = 2 * M_PI * kF;
 
-// Bus voltage variables with no equations of their own (the machine and the infinite-bus branch
-// add their currents into these rows), as grid::PhasorBus without needing the grid layer's data.
-class TestBus : public engine::Block<TestBus, 2, 0> {
- public:
-  TestBus(std::string id, cplx v0) : Block(std::move(id)), v0_(v0) {}
-  std::string kind() const override { return "bus"; }
-  void declare(engine::Layout& l) override {
-    var_[0] = l.add(grid::bus_vr(id()), engine::VarType::Algebraic);
-    var_[1] = l.add(grid::bus_vi(id()), engine::VarType::Algebraic);
-  }
-  void connect(const engine::Layout&) override {}
-  void initialise(double* y, double*) override {
-    y[var_[0]] = v0_.real();
-    y[var_[1]] = v0_.imag();
-  }
-  template <class S>
-  void eval(double, const S*, const S*, S*) const {}
-  cplx v0_;
-};
-
 // Machine at bus T behind X_e (machine base) from the infinite bus 1∠0, output p (machine base) at
 // terminal voltage |V_t| = vt; constant field voltage and mechanical power (HeldValue).
 struct Smib {
@@ -66,7 +46,7 @@ struct Smib {
     v_t = std::polar(vt, theta);
     const cplx i_sys = (v_t - 1.0) / cplx(0, x_e);
     i_mach = i_sys * ratio;
-    sys.emplace<TestBus>("T", v_t);
+    sys.emplace<grid::PhasorBus>("T", v_t);
     gen = &sys.emplace<SyncMachine>("G1", p,
                                     SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF,
                                                      .v_terminal = v_t, .s_terminal = v_t * std::conj(i_sys)});

@@ -4,6 +4,7 @@
 // (../shared/data/kundur_two_area.yaml: 900 MVA, 20 kV).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <map>
@@ -44,25 +45,6 @@ SyncMachineParams kundur(bool saturation) {
   return p;
 }
 
-// The bus variables without tcsim_grid (PhasorBus is the same two rows with no equations).
-class TestBus : public engine::Block<TestBus, 2, 0> {
- public:
-  TestBus(std::string id, cplx v0) : Block(std::move(id)), v0_(v0) {}
-  std::string kind() const override { return "bus"; }
-  void declare(engine::Layout& l) override {
-    var_[0] = l.add(grid::bus_vr(id()), engine::VarType::Algebraic);
-    var_[1] = l.add(grid::bus_vi(id()), engine::VarType::Algebraic);
-  }
-  void connect(const engine::Layout&) override {}
-  void initialise(double* y, double*) override {
-    y[var_[0]] = v0_.real();
-    y[var_[1]] = v0_.imag();
-  }
-  template <class S>
-  void eval(double, const S*, const S*, S*) const {}
-  cplx v0_;
-};
-
 // Machine at bus T behind x_e (machine base) from an infinite bus 1∠0; terminal |V| = vt and
 // output p (machine base) fix the operating point.
 struct Smib {
@@ -81,7 +63,7 @@ struct Smib {
     v_t = std::polar(vt, theta);
     const cplx i = (v_t - 1.0) / cplx(0, x_e);
     s_t = v_t * std::conj(i);
-    sys.emplace<TestBus>("T", v_t);
+    sys.emplace<grid::PhasorBus>("T", v_t);
     gen = &sys.emplace<SyncMachine>(
         "G1", p, SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF, .formulation = form,
                                   .v_terminal = v_t, .s_terminal = s_t});
@@ -96,6 +78,14 @@ struct Trace {
   std::vector<double> t;
   std::map<std::string, std::vector<double>> sig;
 };
+
+// A signal's value by name (the system's list also holds the buses' signals).
+double signal(const engine::System& sys, const std::vector<double>& out, const std::string& name) {
+  const auto& n = sys.signal_names();
+  const auto it = std::find(n.begin(), n.end(), name);
+  EXPECT_NE(it, n.end()) << name;
+  return it == n.end() ? NAN : out[it - n.begin()];
+}
 
 engine::RunResult run(engine::System& sys, double t_end, Trace& tr, engine::SolverOptions opt = {}) {
   std::vector<double> y, yp;
@@ -223,9 +213,10 @@ TEST(SyncMachine, ResidualZeroAfterInitialisation) {
       // The power flow point is reproduced at the terminal.
       std::vector<double> out(m.sys.signal_names().size());
       m.sys.signals(0, y.data(), yp.data(), out.data());
-      EXPECT_NEAR(out[2], m.s_t.real() * kSsys, 1e-8);  // gen.G1.p_mw
-      EXPECT_NEAR(out[3], m.s_t.imag() * kSsys, 1e-8);
-      EXPECT_NEAR(out[7], m.gen->efd0(), 1e-12);  // ifd (exciter base) = E_fd in steady state
+      EXPECT_NEAR(signal(m.sys, out, "gen.G1.p_mw"), m.s_t.real() * kSsys, 1e-8);
+      EXPECT_NEAR(signal(m.sys, out, "gen.G1.q_mvar"), m.s_t.imag() * kSsys, 1e-8);
+      // ifd (exciter base) = E_fd in steady state
+      EXPECT_NEAR(signal(m.sys, out, "gen.G1.ifd_pu"), m.gen->efd0(), 1e-12);
     }
   }
   // Saturation needs more field for the same terminal point.
@@ -241,7 +232,7 @@ TEST(SyncMachine, BusVoltageBaseDifferentFromRating) {
   const auto p = kundur(true);
   engine::System sys;
   const cplx v0 = std::polar(0.95, 0.2), s0(6.0, 1.5);
-  sys.emplace<TestBus>("T", v0);
+  sys.emplace<grid::PhasorBus>("T", v0);
   auto& gen = sys.emplace<SyncMachine>("G1", p,
                                        SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF, .bus_v_kv = 22.0,
                                                         .v_terminal = v0, .s_terminal = s0});
@@ -255,9 +246,9 @@ TEST(SyncMachine, BusVoltageBaseDifferentFromRating) {
   EXPECT_LT(sys.residual_report(0, y.data(), yp.data()).max_abs, 1e-8);
   std::vector<double> out(sys.signal_names().size());
   sys.signals(0, y.data(), yp.data(), out.data());
-  EXPECT_NEAR(out[2], 600.0, 1e-7);                  // p_mw
-  EXPECT_NEAR(out[3], 150.0, 1e-7);                  // q_mvar
-  EXPECT_NEAR(out[6], 0.95 * 22.0 / 20.0, 1e-12);    // vt_pu on the machine's own base
+  EXPECT_NEAR(signal(sys, out, "gen.G1.p_mw"), 600.0, 1e-7);
+  EXPECT_NEAR(signal(sys, out, "gen.G1.q_mvar"), 150.0, 1e-7);
+  EXPECT_NEAR(signal(sys, out, "gen.G1.vt_pu"), 0.95 * 22.0 / 20.0, 1e-12);  // on the machine's own base
   // P_m = P_terminal + R_a I², all on the machine base.
   const double i_mach = std::abs(s0) * (kSsys / p.S_mva) / (0.95 * 22.0 / 20.0);
   EXPECT_NEAR(gen.pm0(), 600.0 / 900.0 + p.Ra_pu * i_mach * i_mach, 1e-12);
@@ -301,7 +292,7 @@ TEST(SyncMachine, JacobianInFlatSaturationMode) {
     p.saturate_q = round;
     engine::System sys;
     const cplx v0(0.9, 0.0), z(1e4, 0.0);
-    sys.emplace<TestBus>("T", v0);
+    sys.emplace<grid::PhasorBus>("T", v0);
     auto& gen = sys.emplace<SyncMachine>("G1", p,
                                          SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF,
                                                           .v_terminal = v0 * 0.999999,  // just below ψT1: Linear
@@ -349,7 +340,7 @@ TEST(SyncMachine, OpenCircuitFieldStepFollowsTd0) {
   const auto p = kundur(false);
   engine::System sys;
   const cplx v0(1.0, 0.0), z(1e4, 0.0);
-  sys.emplace<TestBus>("T", v0);
+  sys.emplace<grid::PhasorBus>("T", v0);
   auto& gen = sys.emplace<SyncMachine>("G1", p,
                                        SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF,
                                                         .v_terminal = v0, .s_terminal = std::norm(v0) / std::conj(z)});
@@ -394,7 +385,7 @@ TEST(SyncMachine, OpenCircuitSaturationCurve) {
   const auto p = kundur(true);
   engine::System sys;
   const cplx v0(0.85, 0.0), z(1e4, 0.0);
-  sys.emplace<TestBus>("T", v0);
+  sys.emplace<grid::PhasorBus>("T", v0);
   auto& gen = sys.emplace<SyncMachine>("G1", p,
                                        SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF,
                                                         .v_terminal = v0, .s_terminal = std::norm(v0) / std::conj(z)});
