@@ -24,18 +24,11 @@ enum class Lim : std::int8_t { Free, High, Low };
 // on the boundary keeps its mode: that is where the root that just fired left it (the root
 // function is often exactly 0 there, and IDA then looks ahead along y' to arm it).
 
-struct StaticClamp {
+// The two-sided mode machine both limiters share: root [0] watches the upper limit, root [1]
+// the lower; a free signal enters a limit crossing outward and leaves it crossing back.
+// on_root() returns true if the mode changed (a non-windup caller then snaps x onto the limit).
+struct LimitModes {
   Lim mode = Lim::Free;
-
-  template <class S, class H, class L>
-  S out(const S& u, const H& hi, const L& lo) const {
-    return mode == Lim::Free ? u : mode == Lim::High ? S(hi) : S(lo);
-  }
-  // Root pair: [0] = u - hi, [1] = u - lo.
-  void roots(double u, double hi, double lo, double* g) const {
-    g[0] = u - hi;
-    g[1] = u - lo;
-  }
   int dir_hi() const { return mode == Lim::High ? -1 : +1; }
   int dir_lo() const { return mode == Lim::Low ? +1 : -1; }
   bool on_root(int which, int dir) {
@@ -48,6 +41,18 @@ struct StaticClamp {
       else if (mode == Lim::Low && dir > 0) mode = Lim::Free;
     }
     return mode != old;
+  }
+};
+
+struct StaticClamp : LimitModes {
+  template <class S, class H, class L>
+  S out(const S& u, const H& hi, const L& lo) const {
+    return mode == Lim::Free ? u : mode == Lim::High ? S(hi) : S(lo);
+  }
+  // Root pair: [0] = u - hi, [1] = u - lo.
+  void roots(double u, double hi, double lo, double* g) const {
+    g[0] = u - hi;
+    g[1] = u - lo;
   }
   // After a jump (timed event, re-initialisation): the mode the value of u calls for.
   bool settle(double u, double hi, double lo) {
@@ -60,27 +65,11 @@ struct StaticClamp {
   }
 };
 
-struct NonWindup {
-  Lim mode = Lim::Free;
-
+struct NonWindup : LimitModes {
   // Root pair from the state x and its unclamped derivative d (any positive multiple will do).
   void roots(double x, double d, double hi, double lo, double* g) const {
     g[0] = mode == Lim::High ? d : x - hi;
     g[1] = mode == Lim::Low ? d : x - lo;
-  }
-  int dir_hi() const { return mode == Lim::High ? -1 : +1; }
-  int dir_lo() const { return mode == Lim::Low ? +1 : -1; }
-  // Returns true if the mode changed; the caller then snaps x onto the limit when it clamps.
-  bool on_root(int which, int dir) {
-    const Lim old = mode;
-    if (which == 0) {
-      if (mode == Lim::Free && dir > 0) mode = Lim::High;
-      else if (mode == Lim::High && dir < 0) mode = Lim::Free;
-    } else {
-      if (mode == Lim::Free && dir < 0) mode = Lim::Low;
-      else if (mode == Lim::Low && dir > 0) mode = Lim::Free;
-    }
-    return mode != old;
   }
   bool settle(double x, double d, double hi, double lo) {
     const Lim old = mode;
