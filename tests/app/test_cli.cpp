@@ -101,3 +101,19 @@ TEST(Cli, ValidateChecksWhatRunChecks) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("nodur.yaml:3:5: disturbances[F].duration_s"), std::string::npos) << r.err;
 }
+
+TEST(Cli, SameCaseSameBits) {
+  const std::string a = fresh_dir("det_a"), b = fresh_dir("det_b");
+  ASSERT_EQ(run_cli("run cases/kundur_two_area/fault_pss.yaml --quiet --out " + a).code, 0);
+  ASSERT_EQ(run_cli("run cases/kundur_two_area/fault_pss.yaml --quiet --out " + b).code, 0);
+  EXPECT_EQ(slurp(a + "/timeseries.csv"), slurp(b + "/timeseries.csv"));
+  EXPECT_EQ(slurp(a + "/case.resolved.yaml"), slurp(b + "/case.resolved.yaml"));
+}
+
+TEST(Cli, EmtIsRefusedClearly) {
+  auto r = run_cli("run cases/kundur_two_area/fault.yaml --set simulation.formulation=emt --out " +
+                   fresh_dir("emt"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("simulation.formulation"), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+}
