@@ -141,7 +141,7 @@ Model build_model(const io::CaseSpec& spec) {
   if (spec.plant) bad({spec.source_file, 0, 0, "plant"}, "", "a plant case has no network model to build");
   m.formulation = spec.simulation.formulation;
   if (m.formulation != "phasor")
-    bad({spec.source_file, 0, 0, "simulation"}, "formulation",
+    bad(spec.simulation.where, "formulation",
         "the EMT formulation is not available yet; use 'phasor'");
   m.net = grid::build_network(spec);
   m.pf = grid::solve_power_flow(m.net);

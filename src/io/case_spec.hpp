@@ -175,7 +175,9 @@ struct SimulationSpec {
   double rtol = 1e-6, atol = 1e-8;
   double max_step = 0.0;  // s, 0 = solver's choice
   long seed = 1;
+  SourceLoc where;
   template <class V> void fields(V& v) {
+    v.loc(where);
     v.num("t_end", t_end, {.def = 10.0, .min = 0, .max = 1e6, .min_open = true, .doc = "end time, s"});
     v.text("formulation", formulation, {.def = std::string("phasor"), .choices = {"phasor", "emt"}, .doc = "network formulation"});
     v.num("rtol", rtol, {.def = 1e-6, .min = 1e-12, .max = 1e-1, .doc = "IDA relative tolerance"});
