@@ -52,6 +52,25 @@ void print_errors(const std::vector<std::string>& lines) {
   for (const auto& l : lines) fmt::print(stderr, "error: {}\n", l);
 }
 
+// Runs f() and maps the errors a case can raise while its network, power flow and models are
+// built to one printed report and the documented exit code: bad data is the user's (1), a power
+// flow that cannot be solved is a failed computation (2).
+template <class F>
+int case_errors(const std::string& case_path, F&& f) {
+  try {
+    return f();
+  } catch (const io::InputError& e) {
+    print_errors(e.messages());
+    return kBadInput;
+  } catch (const grid::NetworkError& e) {
+    print_errors({e.what()});
+    return kBadInput;
+  } catch (const grid::PowerFlowError& e) {
+    fmt::print(stderr, "error: {}: power flow: {}\n", case_path, e.what());
+    return kSimulationFailed;
+  }
+}
+
 // Loads and validates; on bad input prints one line per problem and returns nullopt.
 std::optional<io::CaseSpec> load(const JobOptions& o) {
   try {
@@ -123,7 +142,7 @@ constexpr double kInitTolerance = 1e-8;
 
 }  // namespace
 
-static std::optional<Model> build(const JobOptions& o, const io::CaseSpec& spec, int& code);
+static int build(const JobOptions& o, const io::CaseSpec& spec, Model& model);
 
 // The plant bench of paper II-C: its one controller must be a pole-shift on plant.y -> plant.u.
 // Returns the bench, or prints why not.
@@ -204,48 +223,34 @@ int validate_job(const JobOptions& o) {
   const bool dynamic = std::all_of(spec->generators.begin(), spec->generators.end(),
                                    [](const io::GeneratorSpec& g) { return g.machine.has_value(); });
   if (!dynamic) {
-    try {
+    return case_errors(o.case_path, [&] {
       const auto net = grid::build_network(*spec);
       grid::solve_power_flow(net);
       fmt::print("{}: ok (power-flow case: {} buses, {} branches, {} generators without machine models)\n",
                  o.case_path, net.buses.size(), net.branches.size(), net.generators.size());
       return kOk;
-    } catch (const grid::NetworkError& e) {
-      print_errors({e.what()});
-      return kBadInput;
-    } catch (const grid::PowerFlowError& e) {
-      fmt::print(stderr, "error: {}: power flow: {}\n", o.case_path, e.what());
-      return kSimulationFailed;
-    }
+    });
   }
   // Everything `run` checks before it integrates: network, power flow, every model's data,
   // disturbances, controllers and the consistency of the initial point.
-  int code = kOk;
-  auto model = build(o, *spec, code);
-  if (!model) return code;
+  Model model;
+  if (const int code = build(o, *spec, model); code != kOk) return code;
   fmt::print("{}: ok ({} buses, {} branches, {} generators, {} loads, {} disturbances, {} controllers; {} variables)\n",
-             o.case_path, model->net.buses.size(), model->net.branches.size(), model->net.generators.size(),
-             model->net.loads.size(), spec->disturbances.size(), spec->controllers.size(), model->system->size());
+             o.case_path, model.net.buses.size(), model.net.branches.size(), model.net.generators.size(),
+             model.net.loads.size(), spec->disturbances.size(), spec->controllers.size(), model.system->size());
   return kOk;
 }
 
 int powerflow_job(const JobOptions& o) {
   auto spec = load(o);
   if (!spec) return kBadInput;
-  grid::Network net;
-  try {
-    net = grid::build_network(*spec);
-  } catch (const grid::NetworkError& e) {
-    print_errors({e.what()});
-    return kBadInput;
-  }
   grid::PowerFlowResult pf;
-  try {
-    pf = grid::solve_power_flow(net);
-  } catch (const grid::PowerFlowError& e) {
-    fmt::print(stderr, "error: {}: power flow: {}\n", o.case_path, e.what());
-    return kSimulationFailed;
-  }
+  if (const int code = case_errors(o.case_path, [&] {
+        pf = grid::solve_power_flow(grid::build_network(*spec));
+        return kOk;
+      });
+      code != kOk)
+    return code;
   const std::string out = o.out_dir.empty() ? default_out_dir(*spec, o.case_path) : o.out_dir;
   fs::create_directories(out);
   grid::write_power_flow_csv(pf, out);
@@ -256,44 +261,32 @@ int powerflow_job(const JobOptions& o) {
   return kOk;
 }
 
-// Builds and initialises the model; on failure prints why and sets `code`.
-static std::optional<Model> build(const JobOptions& o, const io::CaseSpec& spec, int& code) {
-  Model model;
-  try {
-    model = build_model(spec);
-  } catch (const io::InputError& e) {
-    print_errors(e.messages());
-    code = kBadInput;
-    return std::nullopt;
-  } catch (const grid::NetworkError& e) {
-    print_errors({e.what()});
-    code = kBadInput;
-    return std::nullopt;
-  } catch (const grid::PowerFlowError& e) {
-    fmt::print(stderr, "error: {}: power flow: {}\n", o.case_path, e.what());
-    code = kSimulationFailed;
-    return std::nullopt;
-  }
+// Builds and initialises the model; on failure prints why and returns the exit code.
+static int build(const JobOptions& o, const io::CaseSpec& spec, Model& model) {
+  if (const int code = case_errors(o.case_path, [&] {
+        model = build_model(spec);
+        return kOk;
+      });
+      code != kOk)
+    return code;
   const auto init = model.system->residual_report(0.0, model.y0.data(), model.yp0.data(), 5);
   if (init.max_abs > kInitTolerance) {
     fmt::print(stderr, "error: {}: initialisation is not consistent (max |F| = {:.3e}); worst equations:\n{}\n",
                o.case_path, init.max_abs, init.str(5));
-    code = kSimulationFailed;
-    return std::nullopt;
+    return kSimulationFailed;
   }
-  return model;
+  return kOk;
 }
 
 int eig_job(const JobOptions& o) {
   auto spec = load(o);
   if (!spec) return kBadInput;
-  int code = kOk;
-  auto model = build(o, *spec, code);
-  if (!model) return code;
+  Model model;
+  if (const int code = build(o, *spec, model); code != kOk) return code;
   const auto start = Clock::now();
   analysis::ModalResult modes;
   try {
-    const auto lin = analysis::linearise(*model->system, 0.0, model->y0);
+    const auto lin = analysis::linearise(*model.system, 0.0, model.y0);
     modes = analysis::modal_analysis(lin);
   } catch (const std::runtime_error& e) {
     fmt::print(stderr, "error: {}: linearisation failed: {}\n", o.case_path, e.what());
@@ -355,10 +348,8 @@ int run_job(const JobOptions& o) {
   auto spec = load(o);
   if (!spec) return kBadInput;
   if (spec->plant) return run_plant(o, *spec);
-  int code = kOk;
-  auto built = build(o, *spec, code);
-  if (!built) return code;
-  Model& model = *built;
+  Model model;
+  if (const int code = build(o, *spec, model); code != kOk) return code;
   engine::System& sys = *model.system;
 
   std::unique_ptr<Recorder> rec;

@@ -131,7 +131,10 @@ TEST(BranchMeter, TieLineFlowIsAControllerInput) {
   ASSERT_TRUE(res.ok) << res.message;
   const auto& ts = rec.series();
   const double p0 = ts.rows[0][ts.column("line.L7_8.p_mw")];
-  EXPECT_NEAR(p0, 400.3, 0.1);
+  double p_pf = NAN;  // the tie flow the power flow found
+  for (const auto& b : m.pf.branches)
+    if (b.id == "L7_8") p_pf = b.p_from_mw;
+  EXPECT_NEAR(p0, p_pf, 1e-6);
   double worst = 0;
   for (const auto& row : ts.rows)
     worst = std::max(worst, std::fabs(row[ts.column("ctrl.tie.input")] - (row[ts.column("line.L7_8.p_mw")] - p0)));

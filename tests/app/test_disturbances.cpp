@@ -15,6 +15,13 @@ namespace {
 struct Run {
   io::TimeSeries ts;
   engine::RunResult result;
+  grid::PowerFlowResult pf;
+  double pf_flow_mw(const std::string& branch) const {
+    for (const auto& b : pf.branches)
+      if (b.id == branch) return b.p_from_mw;
+    ADD_FAILURE() << "no branch " << branch;
+    return NAN;
+  }
   double at(double t, const std::string& signal, bool after = true) const {
     const int j = ts.column(signal);
     EXPECT_GE(j, 0) << signal;
@@ -38,6 +45,7 @@ Run run_with(const std::string& disturbance, const std::vector<std::string>& sig
   app::Recorder rec(*m.system, signals);
   engine::Simulator sim(*m.system, {.rtol = 1e-6, .atol = 1e-8, .record_dt = 0.01});
   Run r;
+  r.pf = m.pf;
   r.result = sim.run(0.0, 3.0, m.y0, m.yp0, rec.observer());
   r.ts = rec.series();
   return r;
@@ -50,7 +58,7 @@ TEST(Disturbances, BranchTripAndRecloseSwitchTheFlow) {
   auto r = run_with("{id: T, type: branch_trip, branch: L7_8, t_s: 0.5, reclose_after_s: 0.2}",
                     {"line.L7_8.p_mw", "line.L8_9.p_mw"});
   ASSERT_TRUE(r.result.ok) << r.result.message;
-  EXPECT_NEAR(r.at(0.5, "line.L7_8.p_mw", false), 400.3, 0.1);  // the tie flow before the trip
+  EXPECT_NEAR(r.at(0.5, "line.L7_8.p_mw", false), r.pf_flow_mw("L7_8"), 1e-6);  // tie flow before the trip
   EXPECT_EQ(r.at(0.5, "line.L7_8.p_mw"), 0.0);
   EXPECT_EQ(r.at(0.7, "line.L7_8.p_mw", false), 0.0);
   EXPECT_GT(std::fabs(r.at(0.7, "line.L7_8.p_mw")), 100.0);  // reclosed onto a larger angle

@@ -9,6 +9,7 @@
 
 #include "engine/block.hpp"
 #include "engine/jacobian_check.hpp"
+#include "engine/schedule.hpp"
 #include "engine/simulator.hpp"
 
 namespace tcsim::machines::testing {
@@ -28,21 +29,10 @@ class Source : public Block<Source, 1, 1> {
   void connect(const Layout&) override {}
   int init_rank() const override { return 0; }
   void initialise(double* y, double*) override { y[var_[0]] = value_; }
-  void add_step(double t, double delta) { steps_.push_back({t, delta}); }
-  double next_event_time(double t) const override {
-    double next = kNever;
-    for (const auto& s : steps_)
-      if (s.first > t && s.first < next) next = s.first;
-    return next;
-  }
+  void add_step(double t, double delta) { steps_.add(t, delta); }
+  double next_event_time(double t) const override { return steps_.next_after(t); }
   bool on_time_event(double t, double*, double*) override {
-    bool changed = false;
-    for (const auto& s : steps_)
-      if (s.first == t) {
-        value_ += s.second;
-        changed = true;
-      }
-    return changed;
+    return steps_.apply_at(t, [&](double delta) { value_ += delta; });
   }
   template <class S>
   void eval(double, const S* x, const S*, S* f) const {
@@ -52,7 +42,7 @@ class Source : public Block<Source, 1, 1> {
  private:
   std::string var_name_;
   double value_;
-  std::vector<std::pair<double, double>> steps_;
+  Schedule<double> steps_;
 };
 
 // Writes values into variables others own at init_rank 1, as the machine writes Efd0 and Pm0

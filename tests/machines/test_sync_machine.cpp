@@ -335,19 +335,32 @@ TEST(SyncMachine, UndisturbedSmibStaysFlat) {
   EXPECT_LT(dw, 1e-8);
 }
 
-TEST(SyncMachine, OpenCircuitFieldStepFollowsTd0) {
-  // Open bus: only a 1e4 pu (system base) shunt resistance, i.e. 1e-4 pu load; no saturation.
-  const auto p = kundur(false);
+// A machine on an open bus: only a 1e4 pu (system base) shunt resistance, i.e. a 1e-4 pu load,
+// keeps the bus equations solvable; held field voltage (stepped by the tests) and Pm.
+struct OpenCircuit {
   engine::System sys;
-  const cplx v0(1.0, 0.0), z(1e4, 0.0);
-  sys.emplace<grid::PhasorBus>("T", v0);
-  auto& gen = sys.emplace<SyncMachine>("G1", p,
-                                       SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF,
-                                                        .v_terminal = v0, .s_terminal = std::norm(v0) / std::conj(z)});
-  sys.emplace<InfiniteBus>("load", "T", cplx(0, 0), z);
-  auto& efd = sys.emplace<engine::HeldValue>("exc", "G1", "gen.G1.efd");
-  sys.emplace<engine::HeldValue>("gov", "G1", "gen.G1.pm");
-  sys.finalise();
+  SyncMachine* gen = nullptr;
+  engine::HeldValue* efd = nullptr;
+  OpenCircuit(const SyncMachineParams& p, double v_terminal) {
+    const cplx v0(v_terminal, 0.0), z(1e4, 0.0);
+    sys.emplace<grid::PhasorBus>("T", v0);
+    gen = &sys.emplace<SyncMachine>("G1", p,
+                                    SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF,
+                                                     .v_terminal = v0, .s_terminal = std::norm(v0) / std::conj(z)});
+    sys.emplace<InfiniteBus>("load", "T", cplx(0, 0), z);
+    efd = &sys.emplace<engine::HeldValue>("exc", "G1", "gen.G1.efd");
+    sys.emplace<engine::HeldValue>("gov", "G1", "gen.G1.pm");
+    sys.finalise();
+  }
+};
+
+TEST(SyncMachine, OpenCircuitFieldStepFollowsTd0) {
+  // No saturation.
+  const auto p = kundur(false);
+  OpenCircuit oc(p, 1.0);
+  auto& sys = oc.sys;
+  auto& gen = *oc.gen;
+  auto& efd = *oc.efd;
   const double t_s = 0.1, dE = 0.1;
   efd.add_step(t_s, dE);
   Trace tr;
@@ -383,16 +396,10 @@ TEST(SyncMachine, OpenCircuitSaturationCurve) {
   // root event switches the saturation mode). At open circuit ψ_at = V_t and E_fd = L_adu i_fd =
   // V_t / K_sd = V_t + ψ_I(V_t): the final voltage lies on Kundur's open-circuit curve.
   const auto p = kundur(true);
-  engine::System sys;
-  const cplx v0(0.85, 0.0), z(1e4, 0.0);
-  sys.emplace<grid::PhasorBus>("T", v0);
-  auto& gen = sys.emplace<SyncMachine>("G1", p,
-                                       SyncMachineSetup{.bus = "T", .s_system_mva = kSsys, .f_hz = kF,
-                                                        .v_terminal = v0, .s_terminal = std::norm(v0) / std::conj(z)});
-  sys.emplace<InfiniteBus>("load", "T", cplx(0, 0), z);
-  auto& efd = sys.emplace<engine::HeldValue>("exc", "G1", "gen.G1.efd");
-  sys.emplace<engine::HeldValue>("gov", "G1", "gen.G1.pm");
-  sys.finalise();
+  OpenCircuit oc(p, 0.85);
+  auto& sys = oc.sys;
+  auto& gen = *oc.gen;
+  auto& efd = *oc.efd;
   const double dE = 0.2;
   efd.add_step(0.1, dE);    // up through Linear -> Flat -> Exp
   efd.add_step(80.0, -dE);  // and back down Exp -> Flat -> Linear
