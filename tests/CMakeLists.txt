@@ -29,3 +29,8 @@ endforeach()
 if(TARGET test_machines)
   target_link_libraries(test_machines PRIVATE tcsim_grid)
 endif()
+
+# TCSC tests put the module between real phasor buses held by infinite-bus sources.
+if(TARGET test_tcsc)
+  target_link_libraries(test_tcsc PRIVATE tcsim_grid tcsim_machines)
+endif()

@@ -1,4 +1,4 @@
-// tcsim command line: tcsim <run|validate|powerflow|eig> CASE, tcsim poleshift --a .. --b .. --alpha A [--out DIR] [--set path=value]... [--quiet]
+// tcsim command line: tcsim <run|validate|powerflow|eig> CASE, tcsim tcsc-curve, tcsim poleshift --a .. --b .. --alpha A [--out DIR] [--set path=value]... [--quiet]
 // Exit codes: 0 ok, 1 bad input or usage, 2 simulation failed, 3 internal error.
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -48,6 +48,14 @@ int main(int argc, char** argv) {
   pr->add_option("--order", pj.order, "number of exponentials (default: chosen from the singular values)");
   pr->add_option("--out", pj.out, "output file (default: prony.csv beside the input)");
 
+  TcscCurveJob tj;
+  auto* tc = cli.add_subcommand("tcsc-curve", "steady-state TCSC reactance and boost against firing angle: tcsc_curve.csv");
+  tc->add_option("--c-uf", tj.c_uf, "capacitance per phase, uF")->capture_default_str();
+  tc->add_option("--l-mh", tj.l_mh, "reactor per phase, mH")->capture_default_str();
+  tc->add_option("--f-hz", tj.f_hz, "frequency, Hz")->capture_default_str();
+  tc->add_option("--alpha", tj.alpha, "firing angles first:last:step, degrees")->capture_default_str();
+  tc->add_option("--out", tj.out, "output directory")->capture_default_str();
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -60,6 +68,7 @@ int main(int argc, char** argv) {
     if (*pf) return powerflow_job(opt);
     if (*eig) return eig_job(opt);
     if (*pr) return prony_job(pj);
+    if (*tc) return tcsc_curve_job(tj);
     if (*ps) {
       try {
         fmt::print("{}\n", json ? tcsim::control::design_report_json(a, b, alpha)

@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <fnmatch.h>
+
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "app/generator_builder.hpp"
 #include "control/registry.hpp"
+#include "control/signal_sum.hpp"
 #include "grid/branch_meter.hpp"
 #include "grid/bus_fault.hpp"
 #include "grid/phasor_branch.hpp"
@@ -15,6 +18,7 @@
 #include "grid/phasor_load.hpp"
 #include "grid/phasor_shunt.hpp"
 #include "io/input_error.hpp"
+#include "tcsc/tcsc_phasor.hpp"
 
 namespace tcsim::app {
 
@@ -30,6 +34,7 @@ namespace {
 struct Registry {
   std::map<std::string, grid::PhasorBranch*> branches;
   std::map<std::string, grid::PhasorLoad*> loads;
+  std::set<std::string> tcscs;
 };
 
 void add_disturbance(const io::DisturbanceSpec& d, const io::CaseSpec& spec, engine::System& sys,
@@ -49,6 +54,8 @@ void add_disturbance(const io::DisturbanceSpec& d, const io::CaseSpec& spec, eng
     sys.emplace<grid::BusFault>(d.id, d.bus, z, d.t_s, d.t_s + dur);
   } else if (d.type == "branch_trip" || d.type == "branch_close") {
     need(d.branch, "branch");
+    if (reg.tcscs.count(d.branch))
+      bad(d.where, "branch", fmt::format("'{}' is a TCSC: switching a TCSC (bypass breaker) is not modelled", d.branch));
     auto* br = reg.branches.at(d.branch);
     const bool trip = d.type == "branch_trip";
     br->add_switching(d.t_s, !trip);
@@ -74,45 +81,85 @@ void add_disturbance(const io::DisturbanceSpec& d, const io::CaseSpec& spec, eng
   }
 }
 
-// Where each controller's output goes: today the supplementary input of a generator's exciter
-// (a PSS); the TCSC boost reference joins when the TCSC lands.
-std::map<std::string, std::string> controller_actuators(const io::CaseSpec& spec) {
-  std::map<std::string, std::string> vs;
+// Where each controller's output goes: the supplementary input of a generator's exciter
+// (gen.<id>.vs, a PSS) or the boost modulation dkB of TCSC modules (tcsc.<id>.dkb; the id may be
+// a glob pattern, tcsc.*.dkb drives every module).
+struct Actuators {
+  std::map<std::string, std::string> vs;   // generator id -> controller output variable
+  std::map<std::string, std::string> dkb;  // TCSC id -> controller output variable
+};
+
+Actuators controller_actuators(const io::CaseSpec& spec) {
+  Actuators act;
+  auto ends_with = [](const std::string& a, const std::string& suffix) {
+    return a.size() > suffix.size() && a.compare(a.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
   for (const auto& c : spec.controllers) {
     if (c.type == "none") continue;
     const std::string& a = c.actuator;
+    const std::string out = control::controller_output(c);
+    if (a.rfind("tcsc.", 0) == 0 && ends_with(a, ".dkb")) {
+      const std::string pattern = a.substr(5, a.size() - 9);
+      int n = 0;
+      for (const auto& t : spec.tcscs) {
+        if (fnmatch(pattern.c_str(), t.id.c_str(), 0) != 0) continue;
+        ++n;
+        if (!act.dkb.emplace(t.id, out).second)
+          bad(c.where, "actuator", fmt::format("another controller already drives tcsc.{}.dkb", t.id));
+      }
+      if (n == 0) bad(c.where, "actuator", fmt::format("no TCSC matches '{}'", a));
+      continue;
+    }
     const io::GeneratorSpec* gen = nullptr;
-    if (a.rfind("gen.", 0) == 0 && a.size() > 7 && a.substr(a.size() - 3) == ".vs")
+    if (a.rfind("gen.", 0) == 0 && ends_with(a, ".vs"))
       for (const auto& g : spec.generators)
         if (g.id == a.substr(4, a.size() - 7)) gen = &g;
-    if (!gen) bad(c.where, "actuator", fmt::format("'{}' is not an actuator; use gen.<generator id>.vs", a));
+    if (!gen)
+      bad(c.where, "actuator", fmt::format("'{}' is not an actuator; use gen.<generator id>.vs or tcsc.<TCSC id>.dkb", a));
     if (!gen->exciter_st1a)
       bad(c.where, "actuator", fmt::format("generator '{}' has no exciter whose supplementary input could take it", gen->id));
-    if (!vs.emplace(gen->id, control::controller_output(c)).second)
+    if (!act.vs.emplace(gen->id, out).second)
       bad(c.where, "actuator", fmt::format("another controller already drives '{}'", a));
   }
-  return vs;
+  return act;
 }
 
-// A controller measuring a branch flow (input "line.<id>.p" or "xfmr.<id>.p") gets a meter.
+// The terms of a controller's input ("line.L7_9a.p + line.L7_9b.p"), with its location on error.
+std::vector<std::string> input_terms(const control::ControllerSpec& c) {
+  try {
+    return control::input_terms(c.input);
+  } catch (const std::invalid_argument& e) {
+    bad(c.where, "input", e.what());
+  }
+}
+
+// A controller measuring a branch flow (an input term "line.<id>.p" or "xfmr.<id>.p") gets a meter.
 void add_meters(const io::CaseSpec& spec, engine::System& sys, const Registry& reg) {
   std::set<std::string> metered;
   for (const auto& c : spec.controllers) {
-    const std::string& in = c.input;
-    const auto dot1 = in.find('.'), dot2 = in.rfind('.');
-    if (dot1 == std::string::npos || dot2 == dot1 || in.substr(dot2) != ".p") continue;
-    const auto it = reg.branches.find(in.substr(dot1 + 1, dot2 - dot1 - 1));
-    if (it == reg.branches.end() || it->second->kind() != in.substr(0, dot1)) continue;
-    if (metered.insert(it->first).second) sys.emplace<grid::BranchPowerMeter>(*it->second);
+    if (c.type == "none" || c.input.empty()) continue;
+    for (const std::string& in : input_terms(c)) {
+      const auto dot1 = in.find('.'), dot2 = in.rfind('.');
+      if (dot1 == std::string::npos || dot2 == dot1 || in.substr(dot2) != ".p") continue;
+      const auto it = reg.branches.find(in.substr(dot1 + 1, dot2 - dot1 - 1));
+      if (it == reg.branches.end() || it->second->kind() != in.substr(0, dot1)) continue;
+      if (metered.insert(it->first).second) sys.emplace<grid::BranchPowerMeter>(*it->second);
+    }
   }
 }
 
 void add_controllers(const io::CaseSpec& spec, engine::System& sys) {
   for (const auto& c : spec.controllers) {
     if (c.input.empty() && c.type != "none") bad(c.where, "input", "required: the measured variable, e.g. gen.G1.omega");
+    if (c.type == "none") continue;
+    control::ControllerSpec cs = c;
+    if (const auto terms = input_terms(c); terms.size() > 1) {
+      sys.emplace<control::SignalSum>(c.id, terms);
+      cs.input = control::SignalSum::output(c.id);
+    }
     std::unique_ptr<engine::Component> comp;
     try {
-      comp = control::make_controller(c, static_cast<std::uint64_t>(spec.simulation.seed));
+      comp = control::make_controller(cs, static_cast<std::uint64_t>(spec.simulation.seed));
     } catch (const std::invalid_argument& e) {
       bad(c.where, c.type, e.what());
     }
@@ -151,13 +198,26 @@ Model build_model(const io::CaseSpec& spec) {
 
   for (size_t b = 0; b < m.net.buses.size(); ++b) sys.emplace<grid::PhasorBus>(m.net.buses[b].id, m.pf.v[b]);
   Registry reg;
+  const Actuators act = controller_actuators(spec);
   for (const auto& br : m.net.branches)
-    reg.branches[br.id] = &sys.emplace<grid::PhasorBranch>(br, m.net.buses[br.from].id, m.net.buses[br.to].id, S);
+    if (br.kind != grid::Branch::Kind::Tcsc)
+      reg.branches[br.id] = &sys.emplace<grid::PhasorBranch>(br, m.net.buses[br.from].id, m.net.buses[br.to].id, S);
+  for (const auto& tc : spec.tcscs) {
+    const auto& from = m.net.buses[m.net.bus(tc.from)];
+    const auto it = act.dkb.find(tc.id);
+    try {
+      sys.emplace<tcsc::TcscPhasor>(tc, tc.from, tc.to, m.net.f_hz, from.v_base_kv * from.v_base_kv / S, S,
+                                    it == act.dkb.end() ? std::string() : it->second);
+    } catch (const std::invalid_argument& e) {
+      bad(tc.where, "", e.what());
+    }
+    reg.tcscs.insert(tc.id);
+  }
   for (const auto& sh : m.net.shunts) sys.emplace<grid::PhasorShunt>(sh.id, m.net.buses[sh.bus].id, sh.y);
   for (const auto& ld : m.net.loads)
     reg.loads[ld.id] = &sys.emplace<grid::PhasorLoad>(ld.id, m.net.buses[ld.bus].id, ld.s, std::abs(m.pf.v[ld.bus]),
                                                        ld.p_model, ld.q_model, ld.v_threshold_pu, S);
-  GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, controller_actuators(spec));
+  GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, act.vs);
   add_meters(spec, sys, reg);
   add_controllers(spec, sys);
   for (const auto& d : spec.disturbances) add_disturbance(d, spec, sys, reg, gens);

@@ -31,4 +31,11 @@ struct PronyJob {
 };
 int prony_job(const PronyJob& j);  // tcsim prony: modes of a recorded signal
 
+struct TcscCurveJob {
+  double c_uf = 87.76, l_mh = 12.8, f_hz = 60;  // the paper's module (Rai et al. 2013, appendix)
+  std::string alpha = "145:180:0.5";          // first:last:step, degrees
+  std::string out = "out/tcsc_curve";
+};
+int tcsc_curve_job(const TcscCurveJob& j);  // tcsim tcsc-curve: tcsc_curve.csv
+
 }  // namespace tcsim::app

@@ -11,7 +11,7 @@
 // A stage with T1 = T2 (including both 0) is a pass-through: its state variable stays but
 // becomes algebraic (x = input), as in the ST1A exciter. T2 = 0 with T1 > 0 is an improper lead
 // and is rejected. The limit is the IEEE PSS output limit: static (windup) — the states run free
-// and only the output clamps — with its modes switched by root events (machines::StaticClamp).
+// and only the output clamps — with its modes switched by root events (engine::StaticClamp).
 //
 // Owns ctrl.<id>.xw, .x1, .x2 (states) and ctrl.<id>.u (algebraic output); reads `input_var`.
 // init_rank 3 (after machines, exciters and the network, whose values it measures): captures
@@ -23,7 +23,7 @@
 
 #include "control/lead_lag_params.hpp"
 #include "engine/block.hpp"
-#include "machines/exciter_governor_limits.hpp"
+#include "engine/limiter.hpp"
 
 namespace tcsim::control {
 
@@ -54,7 +54,7 @@ class LeadLag : public engine::Block<LeadLag, 5, 4> {
   void signals(double t, const double* y, const double* yp, double* out) const override;
 
   const LeadLagParams& params() const { return p_; }
-  machines::Lim mode() const { return lim_.mode; }
+  engine::Lim mode() const { return lim_.mode; }
   double input0() const { return x_in0_; }
   // K y2 from the global state, for tests and roots.
   double u_unlimited(const double* y) const;
@@ -73,7 +73,7 @@ class LeadLag : public engine::Block<LeadLag, 5, 4> {
   std::string input_var_;
   double scale_;
   double x_in0_ = 0;
-  machines::StaticClamp lim_;
+  engine::StaticClamp lim_;
 };
 
 }  // namespace tcsim::control

@@ -52,7 +52,7 @@ int Network::slack_generator() const {
 
 void update_primitives(Branch& br) {
   const cplx y = br.y_series;
-  if (br.kind == Branch::Kind::Line) {
+  if (br.kind != Branch::Kind::Transformer) {
     const cplx half_charging{0.0, br.b_shunt / 2};
     br.y_ff = y + half_charging;
     br.y_tt = y + half_charging;
@@ -148,6 +148,24 @@ Network build_network(const io::CaseSpec& spec) {
     br.phase_rad = tr.phase_deg * kDegToRad;
     br.in_service = tr.in_service;
     add_branch(std::move(br), tr.where);
+  }
+  for (const auto& tc : spec.tcscs) {
+    Branch br;
+    br.id = tc.id;
+    br.kind = Branch::Kind::Tcsc;
+    br.from = bus_of(tc.from, tc.where);
+    br.to = bus_of(tc.to, tc.where);
+    const double kv = net.buses[br.from].v_base_kv;
+    if (std::abs(net.buses[br.to].v_base_kv - kv) > 1e-9 * kv)
+      fail(tc.where, fmt::format("TCSC '{}' joins buses of different nominal voltage ({} and {} kV)", tc.id, kv,
+                                 net.buses[br.to].v_base_kv));
+    const tcsc::TcscCircuit c = tc.circuit(spec.base.f_hz);
+    if (!(c.c_f > 0 && c.l_h > 0 && c.xc_ohm() > c.xl_ohm()))
+      fail(tc.where, fmt::format("TCSC '{}': X_C must exceed X_L (a capacitive vernier region)", tc.id));
+    // Placed at its boost set-point: X = kB_ref X_C, capacitive.
+    const double x_pu = tc.kb_ref * c.xc_ohm() / (kv * kv / s_base);
+    br.y_series = 1.0 / cplx{0.0, -x_pu};
+    add_branch(std::move(br), tc.where);
   }
   for (const auto& s : spec.shunts) {
     // y = g + jb absorbs |V|²(g - jb): at 1 pu it consumes p_mw and injects q_mvar (capacitive).

@@ -42,8 +42,10 @@ struct Bus {
 // (the standard model, e.g. MATPOWER manual §3.2):
 //   y_ff = y/t²,  y_ft = -y/conj(a),  y_tf = -y/a,  y_tt = y.
 // With φ ≠ 0 the branch is not reciprocal (y_ft ≠ y_tf).
+// TCSC module: a series reactance, in the power flow -j kB_ref X_C (capacitive), no charging;
+// its dynamic model replaces the fixed admittance (tcsc/tcsc_phasor.hpp).
 struct Branch {
-  enum class Kind { Line, Transformer };
+  enum class Kind { Line, Transformer, Tcsc };
   std::string id;
   Kind kind = Kind::Line;
   int from = -1, to = -1;  // bus indices
@@ -87,7 +89,7 @@ struct Network {
   double s_base_mva = 100;
   double f_hz = 60;
   std::vector<Bus> buses;
-  std::vector<Branch> branches;  // lines first (case order), then transformers (case order)
+  std::vector<Branch> branches;  // lines, then transformers, then TCSCs (each in case order)
   std::vector<Shunt> shunts;
   std::vector<Load> loads;
   std::vector<Generator> generators;

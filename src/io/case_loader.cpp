@@ -177,7 +177,7 @@ void relocate(YNode& n, const std::shared_ptr<const std::string>& file) {
 
 std::optional<RefKind> kind_of_list(const std::string& path) {
   if (path == "buses") return RefKind::Bus;
-  if (path == "lines" || path == "transformers") return RefKind::Branch;
+  if (path == "lines" || path == "transformers" || path == "tcscs") return RefKind::Branch;
   if (path == "generators") return RefKind::Generator;
   if (path == "loads") return RefKind::Load;
   return std::nullopt;

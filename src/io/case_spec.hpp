@@ -14,6 +14,7 @@
 #include "machines/governor_hydro_params.hpp"
 #include "machines/governor_steam_params.hpp"
 #include "machines/sync_machine_params.hpp"
+#include "tcsc/tcsc_params.hpp"
 
 namespace tcsim::io {
 
@@ -241,6 +242,7 @@ struct CaseSpec {
   std::vector<BusSpec> buses;
   std::vector<LineSpec> lines;
   std::vector<TransformerSpec> transformers;
+  std::vector<tcsc::TcscSpec> tcscs;
   std::vector<ShuntSpec> shunts;
   std::vector<LoadSpec> loads;
   std::vector<GeneratorSpec> generators;
@@ -260,6 +262,7 @@ struct CaseSpec {
     v.list("buses", buses, "network buses");
     v.list("lines", lines, "pi-section lines");
     v.list("transformers", transformers, "two-winding transformers");
+    v.list("tcscs", tcscs, "thyristor-controlled series capacitor modules (series branches)");
     v.list("shunts", shunts, "fixed shunts");
     v.list("loads", loads, "loads");
     v.list("generators", generators, "generators (power-flow data; dynamics in their sub-blocks)");

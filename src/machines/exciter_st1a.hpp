@@ -34,9 +34,13 @@
 #include "engine/block.hpp"
 #include "engine/schedule.hpp"
 #include "machines/exciter_st1a_params.hpp"
-#include "machines/exciter_governor_limits.hpp"
+#include "engine/limiter.hpp"
 
 namespace tcsim::machines {
+
+using engine::Lim;
+using engine::NonWindup;
+using engine::StaticClamp;
 
 
 // Optional port variables (full names); empty = not connected (taken as 0).

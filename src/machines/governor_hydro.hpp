@@ -26,9 +26,13 @@
 #include "engine/block.hpp"
 #include "engine/schedule.hpp"
 #include "machines/governor_hydro_params.hpp"
-#include "machines/exciter_governor_limits.hpp"
+#include "engine/limiter.hpp"
 
 namespace tcsim::machines {
+
+using engine::Lim;
+using engine::NonWindup;
+using engine::StaticClamp;
 
 // Defaults: the CIM GovHydro1 typical values (../shared/data/models.md).
 

@@ -27,9 +27,13 @@
 #include "engine/block.hpp"
 #include "engine/schedule.hpp"
 #include "machines/governor_steam_params.hpp"
-#include "machines/exciter_governor_limits.hpp"
+#include "engine/limiter.hpp"
 
 namespace tcsim::machines {
+
+using engine::Lim;
+using engine::NonWindup;
+using engine::StaticClamp;
 
 // Defaults: typical values of the 1973 report / Kundur Table 9.x for a tandem reheat unit, quoted
 // from memory (F_HP 0.3, F_IP 0.3, F_LP 0.4, T_CH 0.3, T_RH 7, T_CO 0.5); a case should state its own.

@@ -15,7 +15,7 @@ using namespace tcsim;
 using control::LeadLag;
 using control::LeadLagParams;
 using engine::VarType;
-using machines::Lim;
+using engine::Lim;
 
 namespace {
 

@@ -1,5 +1,5 @@
-// Limiter modes shared by the exciter and governor models (../shared/DESIGN.md §2: limits are
-// modes switched by root events, never min/max inside the residual).
+// Limiter modes shared by every model with limits (exciters, governors, controllers, TCSC): limits are
+// modes switched by root events, never min/max inside the residual (docs/design.md).
 //
 // Two kinds, as IEEE 421.5-2005 Annex E distinguishes them (and the 1973 PAS-92 governor report
 // draws them):
@@ -14,7 +14,7 @@
 
 #include <cstdint>
 
-namespace tcsim::machines {
+namespace tcsim::engine {
 
 enum class Lim : std::int8_t { Free, High, Low };
 
@@ -85,4 +85,4 @@ struct NonWindup : LimitModes {
   double limit(double hi, double lo) const { return mode == Lim::High ? hi : lo; }
 };
 
-}  // namespace tcsim::machines
+}  // namespace tcsim::engine

@@ -1,0 +1,78 @@
+// tcsim tcsc-curve: the closed-form steady-state reactance of a TCSC module over a range of firing
+// angles, the design curve users pick kB_ref and alpha limits from (and the reference the EMT
+// model's measured boost is checked against).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "app/run_case.hpp"
+#include "tcsc/tcsc_circuit.hpp"
+
+namespace tcsim::app {
+
+namespace {
+
+struct Range {
+  double first, last, step;
+};
+
+Range parse_range(const std::string& s) {
+  Range r{};
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%lf:%lf:%lf%c", &r.first, &r.last, &r.step, &tail) != 3)
+    throw std::invalid_argument(fmt::format("--alpha '{}': expected first:last:step in degrees", s));
+  if (!(r.step > 0) || !(r.last >= r.first) || r.first < 90 || r.last > 180)
+    throw std::invalid_argument(fmt::format("--alpha '{}': need 90 <= first <= last <= 180 and step > 0", s));
+  return r;
+}
+
+}  // namespace
+
+int tcsc_curve_job(const TcscCurveJob& j) {
+  Range r{};
+  const tcsc::TcscCircuit c{j.c_uf * 1e-6, j.l_mh * 1e-3, j.f_hz};
+  try {
+    r = parse_range(j.alpha);
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    fmt::print(stderr, "error: tcsc-curve: {}\n", e.what());
+    return kBadInput;
+  }
+  const double a_res = c.alpha_resonance() * 180 / M_PI;
+  std::error_code ec;
+  std::filesystem::create_directories(j.out, ec);
+  const std::string path = j.out + "/tcsc_curve.csv";
+  const std::string tmp = path + ".part";  // no half-written result under the real name
+  {
+    std::ofstream f(tmp);
+    if (!f) {
+      fmt::print(stderr, "error: tcsc-curve: cannot write {}\n", tmp);
+      return kBadInput;
+    }
+    f << "alpha_deg,beta_deg,x_ohm,kb,region\n";
+    const long n = static_cast<long>(std::floor((r.last - r.first) / r.step + 1e-9));
+    for (long k = 0; k <= n; ++k) {
+      const double alpha = r.first + k * r.step, beta = 180 - alpha;
+      // Within a hundredth of a degree of the resonance X is numerically infinite.
+      const bool at_res = std::fabs(alpha - a_res) < 1e-2;
+      const double x = at_res ? INFINITY : c.x_ohm(beta * M_PI / 180);
+      const char* region = at_res ? "resonance" : alpha > a_res ? "capacitive" : "inductive";
+      f << fmt::format("{:.6g},{:.6g},{:.10g},{:.10g},{}\n", alpha, beta, x, x / c.xc_ohm(), region);
+    }
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    fmt::print(stderr, "error: tcsc-curve: cannot write {}: {}\n", path, ec.message());
+    return kBadInput;
+  }
+  fmt::print("X_C = {:.4f} ohm, X_L = {:.4f} ohm, lambda = {:.4f}; parallel resonance at alpha = {:.3f} deg "
+             "(beta = {:.3f} deg); capacitive for alpha > {:.3f} deg\nwrote {}\n",
+             c.xc_ohm(), c.xl_ohm(), c.lambda(), a_res, 180 - a_res, a_res, path);
+  return kOk;
+}
+
+}  // namespace tcsim::app

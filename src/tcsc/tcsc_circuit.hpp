@@ -1,0 +1,71 @@
+// TCSC module circuit: a capacitor C in parallel with a reactor L in series with two antiparallel
+// thyristors, and its steady-state fundamental-frequency reactance as a function of the firing
+// angle. Used by the phasor model, the EMT model's initialisation and `tcsim tcsc-curve`.
+//
+// Angle conventions (one definition for the whole project, see docs/tcsc.md):
+//  - alpha, the firing angle, is the delay of a valve's firing measured from the zero crossing
+//    of the capacitor voltage that precedes it (in steady state this is also the line-current
+//    peak, since the capacitor voltage lags the line current by 90 degrees at fundamental
+//    frequency in the capacitive region). alpha = pi: thyristors blocked.
+//  - beta = pi - alpha is half the conduction angle: a valve fired at alpha conducts until beta
+//    after the next capacitor-voltage zero crossing, so each conduction interval (2 beta wide)
+//    is centred on a capacitor-voltage zero crossing.
+//
+// Reactance, capacitive positive, lambda = sqrt(X_C/X_L) (Christl et al., "Advanced series
+// compensation (ASC) with thyristor controlled impedance", CIGRE 14/37/38-05, 1992; Mathur &
+// Varma, "Thyristor-Based FACTS Controllers for Electrical Transmission Systems", Wiley 2002,
+// ch. 6):
+//
+//   X(beta) = X_C - X_C^2/(X_C - X_L) (2 beta + sin 2beta)/pi
+//             + 4 X_C^2 cos^2 beta / (X_C - X_L) (lambda tan(lambda beta) - tan beta)/(pi (lambda^2 - 1))
+//
+// X(0) = X_C; X rises without bound towards the parallel resonance lambda beta = pi/2 and is
+// inductive beyond it. The boost factor is kB = X/X_C (paper: Rai, Gokaraju & Faried, IEEE
+// Trans. Power Delivery 28(3), 2013, §IV).
+#pragma once
+
+#include <cmath>
+
+namespace tcsim::tcsc {
+
+struct TcscCircuit {
+  double c_f = 0;   // capacitance, F
+  double l_h = 0;   // reactor inductance, H
+  double f_hz = 60;
+
+  double omega() const { return 2 * M_PI * f_hz; }
+  double xc_ohm() const { return 1.0 / (omega() * c_f); }
+  double xl_ohm() const { return omega() * l_h; }
+  double lambda() const { return std::sqrt(xc_ohm() / xl_ohm()); }
+  // Half conduction angle of the parallel resonance, lambda beta = pi/2.
+  double beta_resonance() const { return M_PI / (2 * lambda()); }
+  double alpha_resonance() const { return M_PI - beta_resonance(); }
+
+  // X(beta) in ohm, capacitive positive; templated so the phasor model gets its exact Jacobian.
+  template <class S>
+  S x_ohm(const S& beta) const {
+    using std::cos;
+    using std::sin;
+    using std::tan;
+    const double xc = xc_ohm(), xl = xl_ohm(), lam = lambda();
+    const S c = cos(beta);
+    return xc - xc * xc / (xc - xl) * (2.0 * beta + sin(2.0 * beta)) / M_PI +
+           4.0 * xc * xc * c * c / (xc - xl) * (lam * tan(lam * beta) - tan(beta)) /
+               (M_PI * (lam * lam - 1.0));
+  }
+  template <class S>
+  S kb(const S& beta) const {
+    return x_ohm(beta) / xc_ohm();
+  }
+
+  // The half conduction angle in the capacitive region (0 <= beta < beta_resonance) at which the
+  // boost factor is kb (>= 1); X is monotonic there, so bisection is safe. Throws
+  // std::invalid_argument for kb < 1.
+  double beta_for_kb(double kb) const;
+
+  // Throws std::invalid_argument unless C, L, f are positive and X_C > X_L (lambda > 1: a
+  // capacitive vernier region exists).
+  void validate() const;
+};
+
+}  // namespace tcsim::tcsc
