@@ -9,7 +9,9 @@ namespace tcsim::app {
 
 const std::vector<std::string>& default_signal_patterns() {
   static const std::vector<std::string> p = {"gen.*.delta_deg", "gen.*.omega_pu", "gen.*.p_mw",
-                                             "line.*.p_mw",     "bus.*.v_pu",     "ctrl.*"};
+                                             "line.*.p_mw",     "bus.*.v_pu",     "ctrl.*",
+                                             "tcsc.*.kb",       "tcsc.*.dkb",     "tcsc.*.alpha_deg",
+                                             "tcsc.*.x_ohm",    "tcsc.*.p_mw"};
   return p;
 }
 

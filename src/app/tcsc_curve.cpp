@@ -55,13 +55,20 @@ int tcsc_curve_job(const TcscCurveJob& j) {
     }
     f << "alpha_deg,beta_deg,x_ohm,kb,region\n";
     const long n = static_cast<long>(std::floor((r.last - r.first) / r.step + 1e-9));
+    auto row = [&](double alpha, double x, const char* region) {
+      f << fmt::format("{:.6f},{:.6f},{:.10g},{:.10g},{}\n", alpha, 180 - alpha, x, x / c.xc_ohm(), region);
+    };
+    // The resonance gets its own row (X infinite) where it falls inside the range, so the curve
+    // shows where the capacitive vernier region ends.
+    bool res_written = !(a_res >= r.first && a_res <= r.last);
     for (long k = 0; k <= n; ++k) {
-      const double alpha = r.first + k * r.step, beta = 180 - alpha;
-      // Within a hundredth of a degree of the resonance X is numerically infinite.
-      const bool at_res = std::fabs(alpha - a_res) < 1e-2;
-      const double x = at_res ? INFINITY : c.x_ohm(beta * M_PI / 180);
-      const char* region = at_res ? "resonance" : alpha > a_res ? "capacitive" : "inductive";
-      f << fmt::format("{:.6g},{:.6g},{:.10g},{:.10g},{}\n", alpha, beta, x, x / c.xc_ohm(), region);
+      const double alpha = r.first + k * r.step;
+      if (!res_written && alpha >= a_res - 1e-9) {
+        row(a_res, INFINITY, "resonance");
+        res_written = true;
+        if (std::fabs(alpha - a_res) <= 1e-9) continue;
+      }
+      row(alpha, c.x_ohm((180 - alpha) * M_PI / 180), alpha > a_res ? "capacitive" : "inductive");
     }
   }
   std::filesystem::rename(tmp, path, ec);
