@@ -114,7 +114,13 @@ Network build_network(const io::CaseSpec& spec) {
   };
 
   for (const auto& l : spec.lines) {
-    const cplx z{l.r_total(), l.x_total()};
+    // x may be negative (a series capacitor written as a line, e.g. a stand-in for a TCSC);
+    // only a zero impedance is refused. series_capacitor_pct is range-checked by the loader
+    // (0 <= pct < 100); checked here too for specs built in code.
+    if (!(l.series_capacitor_pct >= 0.0 && l.series_capacitor_pct < 100.0))
+      fail(l.where, fmt::format("line '{}': series_capacitor_pct {} outside [0, 100)", l.id,
+                                l.series_capacitor_pct));
+    const cplx z{l.r_total(), l.x_compensated()};
     if (std::abs(z) == 0.0 || !finite(z.real()) || !finite(z.imag()))
       fail(l.where, fmt::format("line '{}' has zero or non-finite series impedance", l.id));
     if (l.circuits < 1) fail(l.where, fmt::format("line '{}' needs at least one circuit", l.id));

@@ -42,12 +42,16 @@ struct BusSpec {
 };
 
 // A pi-section line. Either totals (r_pu, x_pu, b_pu on the system base) or per-km values times
-// length_km; `circuits` identical parallel circuits.
+// length_km; `circuits` identical parallel circuits. A fixed series capacitor of
+// series_capacitor_pct % of the line's series reactance may be lumped in series with each
+// circuit: the branch reactance is x_total (1 - pct/100) (the capacitor's position along the
+// line is not modelled; charging stays that of the uncompensated line).
 struct LineSpec {
   std::string id, from, to;
   std::optional<double> length_km;
   double r_pu = 0, x_pu = 0, b_pu = 0;                       // totals, per circuit
   double r_pu_per_km = 0, x_pu_per_km = 0, b_pu_per_km = 0;  // used when length_km is set
+  double series_capacitor_pct = 0;                           // fixed series compensation
   long circuits = 1;
   bool in_service = true;
   SourceLoc where;
@@ -63,11 +67,16 @@ struct LineSpec {
     v.num("r_pu_per_km", r_pu_per_km, {.def = 0.0, .min = 0, .doc = "resistance per km"});
     v.num("x_pu_per_km", x_pu_per_km, {.def = 0.0, .doc = "reactance per km"});
     v.num("b_pu_per_km", b_pu_per_km, {.def = 0.0, .min = 0, .doc = "susceptance per km"});
+    v.num("series_capacitor_pct", series_capacitor_pct,
+          {.def = 0.0, .min = 0, .max = 100, .max_open = true,
+           .doc = "fixed series capacitor lumped in each circuit, % of its series reactance: x = x_total (1 - pct/100)"});
     v.integer("circuits", circuits, {.def = 1, .min = 1, .max = 16, .doc = "identical parallel circuits"});
     v.flag("in_service", in_service, {.def = true, .doc = "closed at t = 0"});
   }
   double r_total() const { return length_km ? r_pu_per_km * *length_km : r_pu; }
   double x_total() const { return length_km ? x_pu_per_km * *length_km : x_pu; }
+  // Series reactance of one circuit with its fixed series capacitor.
+  double x_compensated() const { return x_total() * (1.0 - series_capacitor_pct / 100.0); }
   double b_total() const { return length_km ? b_pu_per_km * *length_km : b_pu; }
 };
 

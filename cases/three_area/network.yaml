@@ -1,0 +1,194 @@
+# Three-area, six-machine test system of Rai, Gokaraju & Faried, "Adaptive Control Using
+# Constrained RLS and Dynamic Pole-Shift Technique for TCSCs", IEEE Trans. Power Delivery 28(3),
+# 2013 [R]: Section III, Table I (modes), Tables II/III (cases A-E), Appendix (machine data).
+#
+# THIS SYSTEM IS A RECONSTRUCTION. The paper's one-line diagram (its Fig. 5) is not available to
+# us; [R] gives the machine data, the dispatch, the loads and shunts of buses 7, 9 and 14, the line
+# r and x per km, the 400 km 7-9 corridor with its 50 % compensation, and the resulting flows and
+# modes, but not the topology of area 3, the other line lengths or the line charging.
+# Reconstructed (our choices, each stated where it is made below):
+#   - areas 1 and 2 are Kundur's two-area system (Kundur, Power System Stability and Control,
+#     1994, Example 12.6) [K]: [R]'s generator data are Kundur's, and its line r, x per km are
+#     Kundur's 0.0001/0.001 pu/km on 100 MVA, 230 kV written in ohms;
+#   - Kundur's 220 km 7-8-9 tie becomes one 400 km double circuit 7-9 (bus 8 removed), [R] III;
+#   - area 3 copies the layout of a Kundur area (two 20/230 kV step-ups, 25 km + 10 km lines to
+#     its load bus 14) and is joined to bus 7 by a double-circuit tie of 60 km; area 2 is fed
+#     through 7-9 alone, which is what makes the 7-9 flows of [R] Table II (415, 220, -180 MW)
+#     follow from the area-2 balance of Table III (1800, 1600, 1200 MW against G3 + G4 =
+#     1420 MW, plus losses). The tie length was chosen to put the area-1-vs-area-3 inter-area
+#     mode near [R] Table I's 0.78 Hz (see the note at the tie);
+#   - line charging: Kundur's 0.00175 pu/km on every line (not given in [R]);
+#   - loads P constant current, Q constant impedance in dynamics (Kundur's choice; [R] is silent);
+#   - governor rate limits (not in [R]): opening 0.1 pu/s, closing -1 pu/s, typical values.
+#
+# This file is the base loading of cases A, B and E (Table III first row), with the dynamic
+# machine models, and no disturbance: run alone it must hold flat. A.yaml ... E.yaml extend it.
+name: three_area
+description: >
+  Rai-Gokaraju-Faried (2013) three-area six-machine system, RECONSTRUCTED: Kundur areas 1 and 2
+  with a 400 km 50 %-compensated (25 % fixed + 25 % TCSC) double-circuit 7-9 tie, area 3 (G5, G6,
+  load bus 14) on bus 7's side; loading of cases A/B/E; no disturbance.
+
+base:
+  s_mva: 100   # system base, as Kundur [K]; Z_base = 230² / 100 = 529 Ω at 230 kV
+  f_hz: 60     # [R] Appendix (TCSC data at 60 Hz)
+
+# Bus numbers 1-11 (without 8) are Kundur's [K]; 14 is [R]'s area-3 load bus. 12, 13 (G5, G6
+# terminals), 15, 16 (area-3 230 kV buses) and 7a, 7b (between each TCSC module and its line)
+# are our numbering (reconstruction).
+buses:
+  - {id: "1",  v_kv: 20}     # G1 terminal  (area 1) [K]
+  - {id: "2",  v_kv: 20}     # G2 terminal  (area 1) [K]
+  - {id: "3",  v_kv: 20}     # G3 terminal  (area 2) [K]
+  - {id: "4",  v_kv: 20}     # G4 terminal  (area 2) [K]
+  - {id: "5",  v_kv: 230}
+  - {id: "6",  v_kv: 230}
+  - {id: "7",  v_kv: 230}    # area-1 load bus; 7-9 corridor sending end
+  - {id: "7a", v_kv: 230}    # TCSC_a - L7_9a junction (reconstruction: the TCSC sits at bus 7)
+  - {id: "7b", v_kv: 230}    # TCSC_b - L7_9b junction
+  - {id: "9",  v_kv: 230}    # area-2 load bus
+  - {id: "10", v_kv: 230}
+  - {id: "11", v_kv: 230}
+  - {id: "12", v_kv: 20}     # G5 terminal  (area 3) reconstruction
+  - {id: "13", v_kv: 20}     # G6 terminal  (area 3) reconstruction
+  - {id: "14", v_kv: 230}    # area-3 load bus [R]
+  - {id: "15", v_kv: 230}    # reconstruction (G5 high side, as Kundur's bus 5)
+  - {id: "16", v_kv: 230}    # reconstruction (G6 high side, as Kundur's bus 6)
+
+# Line data [R] Appendix: r = 0.053 Ω/km, x = 0.53 Ω/km at 230 kV. On 100 MVA:
+#   r = 0.053 / 529 = 1.001890e-4 pu/km,  x = 0.53 / 529 = 1.001890e-3 pu/km
+# (Kundur's 0.0001 / 0.001 pu/km [K], rounded in ohms by [R]). Charging is not in [R]: we take
+# Kundur's b = 0.00175 pu/km (total, 3.31 µS/km) [K] on every line, the same conductor type.
+# Nominal pi sections (no long-line correction, as [K]).
+lines:
+  # Area 1, Kundur [K] (lengths of Kundur's Fig. E12.8)
+  - {id: L5_6,   from: "5",  to: "6",  length_km: 25, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1}
+  - {id: L6_7,   from: "6",  to: "7",  length_km: 10, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1}
+  # Area 2, Kundur [K]
+  - {id: L9_10,  from: "9",  to: "10", length_km: 10, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1}
+  - {id: L10_11, from: "10", to: "11", length_km: 25, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1}
+  # The 7-9 corridor [R] III, V-A: 400 km, two circuits, each compensated 50 % of its 400 × 0.53 =
+  # 212 Ω: 25 % (53 Ω) fixed capacitor lumped in the line (series_capacitor_pct) and 25 % by one
+  # TCSC module at bus 7 (53 Ω ≈ kB_ref X_C = 1.75 × 30.23 Ω = 52.90 Ω, [R] Appendix: C = 87.76 µF,
+  # X_C = 1 / (2π 60 × 87.76 µF)). Per circuit: x = 0.400756 pu, with the fixed capacitor
+  # 0.300567 pu; with the TCSC 0.200562 pu. Flows at bus 7: line.L7_9a.p_mw + line.L7_9b.p_mw.
+  - {id: L7_9a,  from: "7a", to: "9",  length_km: 400, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1, series_capacitor_pct: 25}
+  - {id: L7_9b,  from: "7b", to: "9",  length_km: 400, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1, series_capacitor_pct: 25}
+  # STAND-IN for TCSC_a until tcscs lands: x = -(1.75 × 30.23 Ω) / 529 Ω = -0.1000047 pu.
+  # Intended:  tcscs: - {id: TCSC_a, from: "7", to: "7a", c_uf: 87.76, l_mh: 12.8, kb_ref: 1.75}
+  - {id: TCSC_a, from: "7", to: "7a", r_pu: 0, x_pu: -0.1000047, b_pu: 0}
+  # STAND-IN for TCSC_b until tcscs lands: x = -(1.75 × 30.23 Ω) / 529 Ω = -0.1000047 pu.
+  # Intended:  tcscs: - {id: TCSC_b, from: "7", to: "7b", c_uf: 87.76, l_mh: 12.8, kb_ref: 1.75}
+  - {id: TCSC_b, from: "7", to: "7b", r_pu: 0, x_pu: -0.1000047, b_pu: 0}
+  # Area 3 (reconstruction): Kundur's area layout, 15-16 25 km, 16-14 10 km.
+  - {id: L15_16, from: "15", to: "16", length_km: 25, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1}
+  - {id: L16_14, from: "16", to: "14", length_km: 10, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1}
+  # Area 3 - area 1 tie (reconstruction): 14-7, double circuit, 60 km. [R] gives no length. Area 3
+  # must join on bus 7's side (see the header); its length sets the area-1-vs-area-3 mode, and
+  # 60 km puts it at ~0.8 Hz, near [R] Table I's 0.78 Hz inter-area mode 1, while leaving
+  # area 2 against areas 1 + 3 as the slow mode (Table I's 0.47 Hz).
+  - {id: L14_7,  from: "14", to: "7",  length_km: 60, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 2}
+
+# Step-up transformers 20/230 kV, 0 + j0.15 pu on 900 MVA, ratio 1.0 [K]; the same for G5, G6
+# (reconstruction: [R] gives all six machines the same 900 MVA, 20 kV rating). From = generator side.
+transformers:
+  - {id: T1_5,   from: "1",  to: "5",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
+  - {id: T2_6,   from: "2",  to: "6",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
+  - {id: T3_11,  from: "3",  to: "11", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
+  - {id: T4_10,  from: "4",  to: "10", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
+  - {id: T12_15, from: "12", to: "15", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
+  - {id: T13_16, from: "13", to: "16", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
+
+# Shunt capacitors, Mvar at 1 pu: [R] Table III, cases A, B, E (C7, C9, C14 = -j350, -j500, -j220).
+shunts:
+  - {id: C7,  bus: "7",  q_mvar: 350}
+  - {id: C9,  bus: "9",  q_mvar: 500}
+  - {id: C14, bus: "14", q_mvar: 220}
+
+# Loads [R] Table III, cases A, B, E. Dynamics: P constant current, Q constant impedance, as
+# Kundur [K] (reconstruction: [R] does not say).
+loads:
+  - {id: LD7,  bus: "7",  p_mw: 1400, q_mvar: 100, p_model: {i: 1, p: 0}, q_model: {z: 1, p: 0}}
+  - {id: LD9,  bus: "9",  p_mw: 1800, q_mvar: 100, p_model: {i: 1, p: 0}, q_model: {z: 1, p: 0}}
+  - {id: LD14, bus: "14", p_mw: 1200, q_mvar: 100, p_model: {i: 1, p: 0}, q_model: {z: 1, p: 0}}
+
+# Dispatch [R] Appendix "Generator Steady-State Data": G1 1.03∠0° (slack), G2 700 MW 1.01,
+# G3 720 MW 1.01, G4 700 MW 1.01, G5 800 MW 1.02, G6 780 MW 1.01.
+# Machines [R] Appendix: 900 MVA, 20 kV, ra 0.0025, xl 0.2, xd 1.8, xq 1.7, x'd 0.3, x'q 0.55,
+# x''d = x''q = 0.25, T'd0 8 s, T''d0 0.03 s, T'q0 0.4 s, T''q0 0.05 s; H = 6.5 s (G1, G2),
+# 6.175 s (G3, G4), 5.5 s (G5), 5 s (G6). [R] gives no saturation and no damping: Asat = 0, D = 0.
+# Exciter [R] Appendix: IEEE ST1A, TR 0.01 s, TC 1 s, TB 10 s, KA 50, VMAX/VMIN ±9 pu (applied to
+# both the regulator output VA and the field voltage VR; TA not given: 0).
+# Governor [R] Appendix: GE mechanical-hydraulic, R 0.04, T1 0.1 s, T3 0.25 s; IEEE type 2 turbine
+# K1 0, K2 0.25, K3 0.25, K4 0.5, K5..K8 0, T4 0.42 s, T5 4.25 s, T6 0.72 s. Rate limits
+# (reconstruction, typical): opening 0.1 pu/s, closing -1 pu/s; valve 0..1 pu of 900 MVA.
+# All six machines are steam units: [R] gives one governor/turbine and one exciter for all.
+generators:
+  - id: G1
+    bus: "1"
+    p_mw: 700          # not used at the slack
+    v_pu: 1.03
+    slack: true
+    angle_deg: 0
+    machine: &mach {S_mva: 900, V_kv: 20, H_s: 6.5, D_pu: 0, Ra_pu: 0.0025,
+                    Xd_pu: 1.8, Xq_pu: 1.7, Xl_pu: 0.2, Xd_p_pu: 0.3, Xq_p_pu: 0.55,
+                    Xd_pp_pu: 0.25, Xq_pp_pu: 0.25, Td0_p_s: 8.0, Tq0_p_s: 0.4,
+                    Td0_pp_s: 0.03, Tq0_pp_s: 0.05, Asat: 0}
+    exciter_st1a: &st1a {KA: 50, TR_s: 0.01, TA_s: 0, TC_s: 1, TB_s: 10,
+                         VAmax_pu: 9, VAmin_pu: -9, VRmax_pu: 9, VRmin_pu: -9}
+    governor_steam: &gov {R_pu: 0.04, T1_s: 0.1, T2_s: 0, T3_s: 0.25, Uo_pu_s: 0.1, Uc_pu_s: -1.0,
+                          Pmax_pu: 1.0, Pmin_pu: 0.0, T4_s: 0.42, T5_s: 4.25, T6_s: 0.72, T7_s: 0,
+                          K1: 0.0, K2: 0.25, K3: 0.25, K4: 0.5, K5: 0, K6: 0, K7: 0, K8: 0}
+  - id: G2
+    bus: "2"
+    p_mw: 700
+    v_pu: 1.01
+    machine: *mach
+    exciter_st1a: *st1a
+    governor_steam: *gov
+  - id: G3
+    bus: "3"
+    p_mw: 720
+    v_pu: 1.01
+    machine: &mach2 {S_mva: 900, V_kv: 20, H_s: 6.175, D_pu: 0, Ra_pu: 0.0025,
+                     Xd_pu: 1.8, Xq_pu: 1.7, Xl_pu: 0.2, Xd_p_pu: 0.3, Xq_p_pu: 0.55,
+                     Xd_pp_pu: 0.25, Xq_pp_pu: 0.25, Td0_p_s: 8.0, Tq0_p_s: 0.4,
+                     Td0_pp_s: 0.03, Tq0_pp_s: 0.05, Asat: 0}
+    exciter_st1a: *st1a
+    governor_steam: *gov
+  - id: G4
+    bus: "4"
+    p_mw: 700
+    v_pu: 1.01
+    machine: *mach2
+    exciter_st1a: *st1a
+    governor_steam: *gov
+  - id: G5
+    bus: "12"
+    p_mw: 800
+    v_pu: 1.02
+    machine: {S_mva: 900, V_kv: 20, H_s: 5.5, D_pu: 0, Ra_pu: 0.0025,
+              Xd_pu: 1.8, Xq_pu: 1.7, Xl_pu: 0.2, Xd_p_pu: 0.3, Xq_p_pu: 0.55,
+              Xd_pp_pu: 0.25, Xq_pp_pu: 0.25, Td0_p_s: 8.0, Tq0_p_s: 0.4,
+              Td0_pp_s: 0.03, Tq0_pp_s: 0.05, Asat: 0}
+    exciter_st1a: *st1a
+    governor_steam: *gov
+  - id: G6
+    bus: "13"
+    p_mw: 780
+    v_pu: 1.01
+    machine: {S_mva: 900, V_kv: 20, H_s: 5.0, D_pu: 0, Ra_pu: 0.0025,
+              Xd_pu: 1.8, Xq_pu: 1.7, Xl_pu: 0.2, Xd_p_pu: 0.3, Xq_p_pu: 0.55,
+              Xd_pp_pu: 0.25, Xq_pp_pu: 0.25, Td0_p_s: 8.0, Tq0_p_s: 0.4,
+              Td0_pp_s: 0.03, Tq0_pp_s: 0.05, Asat: 0}
+    exciter_st1a: *st1a
+    governor_steam: *gov
+
+simulation:
+  t_end: 20          # s, [R] V-A
+  formulation: phasor
+  rtol: 1.0e-6
+  atol: 1.0e-8
+
+record:
+  dt: 0.01           # s

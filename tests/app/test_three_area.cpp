@@ -1,0 +1,159 @@
+// System tests on the reconstructed three-area six-machine system of Rai, Gokaraju & Faried
+// (IEEE Trans. Power Delivery 28(3), 2013), cases/three_area (issue 7): the power flow of each
+// case meets the paper's Table II 7-9 flows and the 1 ± 0.03 pu voltage band of Section III, the
+// undisturbed system holds flat, and the linearisation has Table I's modal structure.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/modal.hpp"
+#include "app/model_builder.hpp"
+#include "app/recorder.hpp"
+#include "engine/simulator.hpp"
+#include "io/case_loader.hpp"
+
+using namespace tcsim;
+
+namespace {
+
+std::string case_path(const std::string& name) {
+  return std::string(TCSIM_SOURCE_DIR) + "/cases/three_area/" + name;
+}
+
+double branch_p_from(const grid::PowerFlowResult& pf, const std::string& id) {
+  for (const auto& b : pf.branches)
+    if (b.id == id) return b.p_from_mw;
+  ADD_FAILURE() << "no branch " << id;
+  return NAN;
+}
+
+double bus_v(const grid::PowerFlowResult& pf, const std::string& id) {
+  for (const auto& b : pf.buses)
+    if (b.id == id) return b.v_pu;
+  ADD_FAILURE() << "no bus " << id;
+  return NAN;
+}
+
+// Electromechanical modes (indices into r.modes), slowest first: oscillatory, 0.2-2 Hz, led by a
+// rotor angle or speed state.
+std::vector<int> electromechanical(const analysis::ModalResult& r) {
+  std::vector<int> em;
+  for (int i = 0; i < static_cast<int>(r.modes.size()); ++i) {
+    const auto& m = r.modes[i];
+    if (m.imag <= 0 || m.freq_hz < 0.2 || m.freq_hz > 2.0 || m.dominant.empty()) continue;
+    const std::string& s = r.states[m.dominant[0].state];
+    if (s.find(".delta") != std::string::npos || s.find(".omega") != std::string::npos) em.push_back(i);
+  }
+  return em;
+}
+
+std::complex<double> speed_shape(const analysis::ModalResult& r, int i, const std::string& g) {
+  for (int k = 0; k < static_cast<int>(r.states.size()); ++k)
+    if (r.states[k] == "gen." + g + ".omega") return r.right(k, i);
+  ADD_FAILURE() << "no speed state for " << g;
+  return {};
+}
+
+double phase_cos(std::complex<double> a, std::complex<double> b) { return std::cos(std::arg(a / b)); }
+
+struct FlowCase {
+  const char* file;
+  double flow_mw;  // paper Table II, "approximate power flow on line 7-9"
+};
+
+}  // namespace
+
+class ThreeAreaPowerFlow : public ::testing::TestWithParam<FlowCase> {};
+
+// The 7-9 flow (both circuits, at bus 7) within ±40 MW of Table II's approximate value: the
+// reconstruction fixes it by the area-2 balance (Table III load at bus 9 against G3 + G4 =
+// 1420 MW) plus the corridor and area-2 losses, which the paper does not give.
+TEST_P(ThreeAreaPowerFlow, MeetsTableIIFlowAndVoltageBand) {
+  const auto c = GetParam();
+  const auto spec = io::load_case(case_path(c.file));
+  const auto m = app::build_model(spec);
+  const double flow = branch_p_from(m.pf, "L7_9a") + branch_p_from(m.pf, "L7_9b");
+  EXPECT_NEAR(flow, c.flow_mw, 40.0) << c.file;
+  EXPECT_NEAR(branch_p_from(m.pf, "L7_9a"), branch_p_from(m.pf, "L7_9b"), 1e-6) << "identical circuits";
+  for (const char* b : {"7", "9", "14"}) {
+    EXPECT_NEAR(bus_v(m.pf, b), 1.0, 0.03) << c.file << " bus " << b;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, ThreeAreaPowerFlow,
+                         ::testing::Values(FlowCase{"A.yaml", 415}, FlowCase{"B.yaml", 415},
+                                           FlowCase{"C.yaml", 220}, FlowCase{"D.yaml", -180},
+                                           FlowCase{"E.yaml", 415}),
+                         [](const auto& info) { return std::string(1, info.param.file[0]); });
+
+TEST(ThreeArea, UndisturbedHoldsFlatFor20s) {
+  const auto spec = io::load_case(case_path("network.yaml"));
+  auto m = app::build_model(spec);
+  app::Recorder rec(*m.system, {"gen.*.delta_deg", "gen.*.omega_pu", "line.L7_9a.p_mw",
+                                "line.L7_9b.p_mw", "line.L14_7.p_mw", "bus.*.v_pu"});
+  engine::Simulator sim(*m.system, {.rtol = spec.simulation.rtol, .atol = spec.simulation.atol,
+                                    .record_dt = 0.05});
+  const auto res = sim.run(0.0, 20.0, m.y0, m.yp0, rec.observer());
+  ASSERT_TRUE(res.ok) << res.message;
+  const auto ts = rec.series();
+  EXPECT_DOUBLE_EQ(ts.t.back(), 20.0);
+  for (size_t j = 0; j < ts.names.size(); ++j) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& row : ts.rows) lo = std::min(lo, row[j]), hi = std::max(hi, row[j]);
+    const std::string& n = ts.names[j];
+    const double tol = n.find("delta") != std::string::npos ? 0.01   // deg
+                       : n.find("p_mw") != std::string::npos ? 0.01  // MW
+                                                              : 1e-6;  // pu
+    EXPECT_LT(hi - lo, tol) << n;
+  }
+}
+
+// Paper Table I: three local modes 1.06-1.22 Hz, inter-area mode 1 at 0.78 Hz and mode 2 at
+// 0.47 Hz (area 2 against areas 1 + 3). Bands here are wide enough for a reconstruction and
+// narrow enough to keep the structure: local 0.95-1.35 Hz, mode 1 0.65-0.95 Hz, mode 2
+// 0.35-0.60 Hz, every one of them damped.
+TEST(ThreeArea, ModalStructureOfTableI) {
+  const auto spec = io::load_case(case_path("network.yaml"));
+  auto m = app::build_model(spec);
+  const auto modes = analysis::modal_analysis(analysis::linearise(*m.system, 0.0, m.y0));
+  const auto em = electromechanical(modes);
+  ASSERT_EQ(em.size(), 5u) << analysis::mode_summary(modes);
+  const auto& slow = modes.modes[em[0]];
+  const auto& mid = modes.modes[em[1]];
+  EXPECT_GT(slow.freq_hz, 0.35);
+  EXPECT_LT(slow.freq_hz, 0.60);
+  EXPECT_GT(mid.freq_hz, 0.65);
+  EXPECT_LT(mid.freq_hz, 0.95);
+  for (int k = 2; k < 5; ++k) {
+    EXPECT_GT(modes.modes[em[k]].freq_hz, 0.95);
+    EXPECT_LT(modes.modes[em[k]].freq_hz, 1.35);
+  }
+  for (int i : em) EXPECT_LT(modes.modes[i].real, 0.0) << modes.modes[i].freq_hz << " Hz";
+
+  auto w = [&](int i, const char* g) { return speed_shape(modes, i, g); };
+  // Mode 2 (slowest): area 2 (G3, G4) against areas 1 and 3 (G1, G2, G5, G6).
+  const int s = em[0];
+  EXPECT_GT(phase_cos(w(s, "G3"), w(s, "G4")), 0.9);
+  for (const char* g : {"G1", "G2", "G5", "G6"}) EXPECT_LT(phase_cos(w(s, g), w(s, "G3")), -0.5) << g;
+  // Mode 1: area 1 against area 3, each area's machines together.
+  const int q = em[1];
+  EXPECT_GT(phase_cos(w(q, "G1"), w(q, "G2")), 0.7);
+  EXPECT_GT(phase_cos(w(q, "G5"), w(q, "G6")), 0.7);
+  EXPECT_LT(phase_cos(w(q, "G1"), w(q, "G5")), -0.7);
+  // Local modes: one per area, its two machines against each other.
+  int per_area[3] = {0, 0, 0};
+  const char* pairs[3][2] = {{"G1", "G2"}, {"G3", "G4"}, {"G5", "G6"}};
+  for (int k = 2; k < 5; ++k) {
+    int a = 0;
+    double best = 0;
+    for (int p = 0; p < 3; ++p) {
+      const double mag = std::abs(w(em[k], pairs[p][0])) + std::abs(w(em[k], pairs[p][1]));
+      if (mag > best) best = mag, a = p;
+    }
+    ++per_area[a];
+    EXPECT_LT(phase_cos(w(em[k], pairs[a][0]), w(em[k], pairs[a][1])), -0.7) << "local mode " << k;
+  }
+  EXPECT_EQ(per_area[0], 1);
+  EXPECT_EQ(per_area[1], 1);
+  EXPECT_EQ(per_area[2], 1);
+}
