@@ -12,7 +12,8 @@
 #     Kundur's 0.0001/0.001 pu/km on 100 MVA, 230 kV written in ohms;
 #   - Kundur's 220 km 7-8-9 tie becomes one 400 km double circuit 7-9 (bus 8 removed), [R] III;
 #   - area 3 copies the layout of a Kundur area (two 20/230 kV step-ups, 25 km + 10 km lines to
-#     its load bus 14) and is joined to bus 7 by a double-circuit tie of 60 km; area 2 is fed
+#     its load bus 14, the 10 km 16-14 line doubled) and is joined to bus 7 by an 80 km
+#     double-circuit tie; area 2 is fed
 #     through 7-9 alone, which is what makes the 7-9 flows of [R] Table II (415, 220, -180 MW)
 #     follow from the area-2 balance of Table III (1800, 1600, 1200 MW against G3 + G4 =
 #     1420 MW, plus losses). The tie length was chosen to put the area-1-vs-area-3 inter-area
@@ -80,14 +81,18 @@ lines:
   # STAND-IN for TCSC_b until tcscs lands: x = -(1.75 × 30.23 Ω) / 529 Ω = -0.1000047 pu.
   # Intended:  tcscs: - {id: TCSC_b, from: "7", to: "7b", c_uf: 87.76, l_mh: 12.8, kb_ref: 1.75}
   - {id: TCSC_b, from: "7", to: "7b", r_pu: 0, x_pu: -0.1000047, b_pu: 0}
-  # Area 3 (reconstruction): Kundur's area layout, 15-16 25 km, 16-14 10 km.
+  # Area 3 (reconstruction): Kundur's area layout, 15-16 25 km, 16-14 10 km, but 16-14 is a
+  # double circuit: it carries both machines' 1580 MW to bus 14, and as one circuit its reactive
+  # loss (~240 Mvar) leaves bus 14 at 0.962 pu with Table III's C14 = 220 Mvar, outside [R]'s
+  # 1 ± 0.03 pu; with two, 0.984 pu.
   - {id: L15_16, from: "15", to: "16", length_km: 25, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1}
-  - {id: L16_14, from: "16", to: "14", length_km: 10, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1}
-  # Area 3 - area 1 tie (reconstruction): 14-7, double circuit, 60 km. [R] gives no length. Area 3
-  # must join on bus 7's side (see the header); its length sets the area-1-vs-area-3 mode, and
-  # 60 km puts it at ~0.8 Hz, near [R] Table I's 0.78 Hz inter-area mode 1, while leaving
-  # area 2 against areas 1 + 3 as the slow mode (Table I's 0.47 Hz).
-  - {id: L14_7,  from: "14", to: "7",  length_km: 60, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 2}
+  - {id: L16_14, from: "16", to: "14", length_km: 10, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 2}
+  # Area 3 - area 1 tie (reconstruction): 14-7, double circuit, 80 km. [R] gives no length. Area 3
+  # must join on bus 7's side (see the header); the tie's length sets the area-1-vs-area-3 mode
+  # (tcsim eig: 40 km 0.86 Hz, 60 km 0.82 Hz, 80 km 0.785 Hz, 100 km 0.75 Hz) and we chose 80 km
+  # for [R] Table I's 0.7813 Hz inter-area mode 1; area 2 against areas 1 + 3 stays the slow
+  # mode (Table I's 0.47 Hz mode 2) whatever the length.
+  - {id: L14_7,  from: "14", to: "7",  length_km: 80, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 2}
 
 # Step-up transformers 20/230 kV, 0 + j0.15 pu on 900 MVA, ratio 1.0 [K]; the same for G5, G6
 # (reconstruction: [R] gives all six machines the same 900 MVA, 20 kV rating). From = generator side.
