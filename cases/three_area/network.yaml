@@ -73,6 +73,9 @@ lines:
   # TCSC module at bus 7 (53 Ω ≈ kB_ref X_C = 1.75 × 30.23 Ω = 52.90 Ω, [R] Appendix: C = 87.76 µF,
   # X_C = 1 / (2π 60 × 87.76 µF)). Per circuit: x = 0.400756 pu, with the fixed capacitor
   # 0.300567 pu; with the TCSC 0.200562 pu. Flows at bus 7: line.L7_9a.p_mw + line.L7_9b.p_mw.
+  # Power flow (tcsim powerflow): A/B/E 460 MW leave bus 7 and 413 MW reach bus 9; C 225/213;
+  # D -180/-187. Table II's 415/220/-180 MW match the flow received at bus 9 (the area-2 balance);
+  # at bus 7 the corridor's series loss (r = 0.053 Ω/km [R], ~47 MW at 415 MW) comes on top.
   - {id: L7_9a,  from: "7a", to: "9",  length_km: 400, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1, series_capacitor_pct: 25}
   - {id: L7_9b,  from: "7b", to: "9",  length_km: 400, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1, series_capacitor_pct: 25}
   # STAND-IN for TCSC_a until tcscs lands: x = -(1.75 × 30.23 Ω) / 529 Ω = -0.1000047 pu.
@@ -111,7 +114,12 @@ shunts:
   - {id: C14, bus: "14", q_mvar: 220}
 
 # Loads [R] Table III, cases A, B, E. Dynamics: P constant current, Q constant impedance, as
-# Kundur [K] (reconstruction: [R] does not say).
+# Kundur [K] (reconstruction: [R] does not say). The choice matters for inter-area mode 2:
+# with these loads tcsim eig finds it at 0.51 Hz, 1.7 %, led by G3 and G4 with areas 1 and 3
+# taking part only weakly (area 2 swings mostly against its own voltage-dependent load at bus 9);
+# with constant-power P it becomes area 2 against areas 1 + 3 at 0.48 Hz, 37 % damping, close to
+# [R] Table I's 0.4696 Hz, 27.24 %, but then the bolted 3-cycle fault of case A drives bus 9
+# below 0.7 pu and G1 out of step. We keep Kundur's loads, with which all five cases ride through.
 loads:
   - {id: LD7,  bus: "7",  p_mw: 1400, q_mvar: 100, p_model: {i: 1, p: 0}, q_model: {z: 1, p: 0}}
   - {id: LD9,  bus: "9",  p_mw: 1800, q_mvar: 100, p_model: {i: 1, p: 0}, q_model: {z: 1, p: 0}}

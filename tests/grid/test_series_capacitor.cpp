@@ -13,13 +13,13 @@ namespace {
 
 using namespace test;
 
-// Slack at bus 1 feeding a PV generator's area through one line: bus 1 (slack) - line - bus 2
-// (load + PV generator), so the line carries a real transfer at a real angle.
+// Slack at bus 1 feeding bus 2 (load and a PV generator) through one line, so the line carries
+// a real transfer (150 MW) at a real angle.
 io::CaseSpec corridor(io::LineSpec l) {
   io::CaseSpec c;
   c.buses = {bus("1"), bus("2")};
   c.lines = {std::move(l)};
-  c.loads = {load("LD2", "2", 400, 50)};
+  c.loads = {load("LD2", "2", 250, 50)};  // 150 MW over the line
   c.shunts = {shunt("C2", "2", 100)};
   c.generators = {generator("G1", "1", 0, 1.03, true), generator("G2", "2", 100, 1.01)};
   return c;
