@@ -13,14 +13,23 @@
 #   - Kundur's 220 km 7-8-9 tie becomes one 400 km double circuit 7-9 (bus 8 removed), [R] III;
 #   - area 3 copies the layout of a Kundur area (two 20/230 kV step-ups, 25 km + 10 km lines to
 #     its load bus 14, the 10 km 16-14 line doubled) and is joined to bus 7 by an 80 km
-#     double-circuit tie; area 2 is fed
-#     through 7-9 alone, which is what makes the 7-9 flows of [R] Table II (415, 220, -180 MW)
-#     follow from the area-2 balance of Table III (1800, 1600, 1200 MW against G3 + G4 =
-#     1420 MW, plus losses). The tie length was chosen to put the area-1-vs-area-3 inter-area
-#     mode near [R] Table I's 0.78 Hz (see the note at the tie);
+#     double-circuit tie. Area 2 is fed through 7-9 alone, which is what makes the 7-9 flows of
+#     [R] Table II (415, 220, -180 MW) follow from the area-2 balance of Table III (1800, 1600,
+#     1200 MW against G3 + G4 = 1420 MW, plus losses). The tie length was chosen to put the
+#     area-1-vs-area-3 inter-area mode near [R] Table I's 0.78 Hz (see the note at the tie);
+#   - the TCSC modules sit at bus 7 (7-7a, 7-7b), the fixed 25 % lumped in each line;
 #   - line charging: Kundur's 0.00175 pu/km on every line (not given in [R]);
 #   - loads P constant current, Q constant impedance in dynamics (Kundur's choice; [R] is silent);
 #   - governor rate limits (not in [R]): opening 0.1 pu/s, closing -1 pu/s, typical values.
+#
+# Rotor-angle modes of this file (tcsim eig) beside [R] Table I (sigma 1/s, omega rad/s, f Hz, zeta %):
+#   mode                 [R] Table I                     reconstruction            speed mode shape
+#   local, area 3        -0.5840 7.6616 1.2194  7.60     -0.5350 7.5770 1.2059 7.04  G6 against G5
+#   local, area 2        -0.5767 6.8333 1.0876  8.41     -0.5318 6.7813 1.0793 7.82  G4 against G3
+#   local, area 1        -0.7099 6.6681 1.0613 10.59     -0.5303 6.6572 1.0595 7.94  G2 against G1
+#   inter-area 1         -0.1730 4.9093 0.7813  3.52     -0.0948 4.9313 0.7848 1.92  G1, G2 against G5, G6
+#   inter-area 2         -0.8353 2.9503 0.4696 27.24     -0.0530 3.1995 0.5092 1.66  G3, G4 (areas 1, 3 weak)
+# Inter-area 2 differs in damping and shape: see the note at the loads.
 #
 # This file is the base loading of cases A, B and E (Table III first row), with the dynamic
 # machine models, and no disturbance: run alone it must hold flat. A.yaml ... E.yaml extend it.
