@@ -164,7 +164,7 @@ TEST(ThreeArea, ModalStructureOfTableI) {
   // Mode 2 (slowest): led by area 2, G3 and G4 together, each swinging at least 4 times as much
   // as any machine of areas 1 and 3. [R] Table I / Fig. 7 have area 2 against areas 1 + 3; in the
   // reconstruction (Kundur's constant-current P loads) areas 1 and 3 take part only weakly and
-  // 40-60° out of phase rather than in opposition: area 2 swings mostly against its own
+  // 25-85° off G3 rather than in opposition: area 2 swings mostly against its own
   // voltage-dependent load at bus 9. With constant-power P loads the shape becomes area 2 against
   // areas 1 + 3 (0.48 Hz, 37 %), but case A then loses synchronism; see network.yaml.
   const int s = em[0];
