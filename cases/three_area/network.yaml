@@ -87,12 +87,6 @@ lines:
   # at bus 7 the corridor's series loss (r = 0.053 Ω/km [R], ~47 MW at 415 MW) comes on top.
   - {id: L7_9a,  from: "7a", to: "9",  length_km: 400, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1, series_capacitor_pct: 25}
   - {id: L7_9b,  from: "7b", to: "9",  length_km: 400, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 1, series_capacitor_pct: 25}
-  # STAND-IN for TCSC_a until tcscs lands: x = -(1.75 × 30.23 Ω) / 529 Ω = -0.1000047 pu.
-  # Intended:  tcscs: - {id: TCSC_a, from: "7", to: "7a", c_uf: 87.76, l_mh: 12.8, kb_ref: 1.75}
-  - {id: TCSC_a, from: "7", to: "7a", r_pu: 0, x_pu: -0.1000047, b_pu: 0}
-  # STAND-IN for TCSC_b until tcscs lands: x = -(1.75 × 30.23 Ω) / 529 Ω = -0.1000047 pu.
-  # Intended:  tcscs: - {id: TCSC_b, from: "7", to: "7b", c_uf: 87.76, l_mh: 12.8, kb_ref: 1.75}
-  - {id: TCSC_b, from: "7", to: "7b", r_pu: 0, x_pu: -0.1000047, b_pu: 0}
   # Area 3 (reconstruction): Kundur's area layout, 15-16 25 km, 16-14 10 km, but 16-14 is a
   # double circuit: it carries both machines' 1580 MW to bus 14, and as one circuit its reactive
   # loss (~240 Mvar) leaves bus 14 at 0.962 pu with Table III's C14 = 220 Mvar, outside [R]'s
@@ -105,6 +99,14 @@ lines:
   # for [R] Table I's 0.7813 Hz inter-area mode 1; area 2 against areas 1 + 3 stays the slow
   # mode (Table I's 0.47 Hz mode 2) whatever the length.
   - {id: L14_7,  from: "14", to: "7",  length_km: 80, r_pu_per_km: 1.001890e-4, x_pu_per_km: 1.001890e-3, b_pu_per_km: 0.00175, circuits: 2}
+
+# TCSC modules [R] Appendix: C = 87.76 µF, L = 12.8 mH, kB_ref = 1.75 (X = 1.75 × 30.23 Ω =
+# 52.9 Ω = 25 % of a circuit's 212 Ω), PI Kp = 10, Tc = 0.05 s. One module per circuit at bus 7
+# (reconstruction: [R] does not say at which end). Lags, firing-angle and dkB limits: the
+# documented defaults (docs/tcsc.md), as [R] gives none.
+tcscs:
+  - {id: TCSC_a, from: "7", to: "7a", c_uf: 87.76, l_mh: 12.8, kb_ref: 1.75, control: {Kp: 10, Tc_s: 0.05}}
+  - {id: TCSC_b, from: "7", to: "7b", c_uf: 87.76, l_mh: 12.8, kb_ref: 1.75, control: {Kp: 10, Tc_s: 0.05}}
 
 # Step-up transformers 20/230 kV, 0 + j0.15 pu on 900 MVA, ratio 1.0 [K]; the same for G5, G6
 # (reconstruction: [R] gives all six machines the same 900 MVA, 20 kV rating). From = generator side.
@@ -205,6 +207,37 @@ generators:
               Td0_pp_s: 0.03, Tq0_pp_s: 0.05, Asat: 0}
     exciter_st1a: *st1a
     governor_steam: *gov
+
+# Supplementary damping controller `pod` on both TCSC modules ([R] IV, V-A): input the 7-9 flow
+# (both circuits, at bus 7), output dkB added to each module's boost reference. The type defaults
+# to none (the uncontrolled system); choose with --set controllers.pod.type=lead_lag|pole_shift.
+# Units (assumed; [R] does not state them): input in MW (input_scale 100 turns the engine's pu on
+# 100 MVA into MW), output dkB in per unit of boost, limited to +-0.5 (the modules' own dkB clamp).
+controllers:
+  - id: pod
+    type: none
+    input: line.L7_9a.p + line.L7_9b.p
+    input_scale: 100
+    actuator: tcsc.*.dkb
+    # [R] Appendix, "simplex-optimised" for disturbance A: Tw 1 s, T1 = T3 = 0.17072 s,
+    # T2 = T4 = 3.2925 s, K 0.057.
+    lead_lag: {K: 0.057, Tw_s: 1.0, T1_s: 0.17072, T2_s: 3.2925, T3_s: 0.17072, T4_s: 3.2925,
+               u_min: -0.5, u_max: 0.5}
+    # [R] II, V-A: 10 Hz sampling, na = nb = 3, nc = 2, nd = 1, constrained extended RLS
+    # (beta0 = 0.10), pole shift with minimum-variance alpha (exact minimiser; the paper's
+    # Nelder-Mead with alpha_search: nelder_mead), PRBS dither to keep the identifier excited,
+    # y_r = 0 ([R] V-A: "the reference in (18) is set to zero").
+    pole_shift:
+      Ts_s: 0.1
+      rls: {na: 3, nb: 3, nc: 2, nd: 1, p0: 1000, forgetting: fixed, lambda: 0.98, constrained: true, beta0: 0.10}
+      alpha_search: exact
+      mu: 0.01
+      alpha_ss: 0.6
+      u_min: -0.5
+      u_max: 0.5
+      dither: 0.005
+      warmup_s: 1.0
+      reference_mode: none
 
 simulation:
   t_end: 20          # s, [R] V-A

@@ -12,6 +12,8 @@
 //    the unclamped derivative d (released where it falls through zero at max, rises at min).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace tcsim::engine {
@@ -45,19 +47,27 @@ struct LimitModes {
 };
 
 struct StaticClamp : LimitModes {
+  // A tiny hysteresis band around each limit (relative 1e-9): a signal that sits exactly on the
+  // limit for a while (an upstream block clamped at the same value, a held sample equal to the
+  // limit) would otherwise make the root function identically zero, which IDA's root finder
+  // rejects ("root found at and very near t"). Engaging 1e-9 late changes nothing physical.
+  static double band(double limit) { return 1e-9 * std::max(1.0, std::fabs(limit)); }
+
   template <class S, class H, class L>
   S out(const S& u, const H& hi, const L& lo) const {
     return mode == Lim::Free ? u : mode == Lim::High ? S(hi) : S(lo);
   }
-  // Root pair: [0] = u - hi, [1] = u - lo.
+  // Root pair: [0] = u - hi, [1] = u - lo, each shifted by the band away from the present mode.
   void roots(double u, double hi, double lo, double* g) const {
-    g[0] = u - hi;
-    g[1] = u - lo;
+    g[0] = u - hi + (mode == Lim::High ? band(hi) : -band(hi));
+    g[1] = u - lo + (mode == Lim::Low ? -band(lo) : band(lo));
   }
-  // After a jump (timed event, re-initialisation): the mode the value of u calls for.
+  // After a jump (timed event, re-initialisation): the mode the value of u calls for, with the
+  // same band (inside it the mode is kept).
   bool settle(double u, double hi, double lo) {
     const Lim old = mode;
-    const bool above = u > hi, below = u < lo, inside = u < hi && u > lo;
+    const bool above = u > hi + band(hi), below = u < lo - band(lo);
+    const bool inside = u < hi - band(hi) && u > lo + band(lo);
     if (above) mode = Lim::High;
     else if (below) mode = Lim::Low;
     else if (inside) mode = Lim::Free;
