@@ -17,8 +17,9 @@ io::CaseSpec kundur(const char* name) {
   return io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/kundur_two_area/" + name);
 }
 
-void BM_KundurFault20s(benchmark::State& state) {
-  const auto spec = kundur("fault.yaml");
+// One whole run per iteration (build + power flow + initialisation + integration, no recording),
+// reporting steps and the real-time factor (simulated seconds per wall second).
+void time_runs(benchmark::State& state, const io::CaseSpec& spec) {
   long steps = 0;
   for (auto _ : state) {
     auto m = app::build_model(spec);
@@ -32,11 +33,22 @@ void BM_KundurFault20s(benchmark::State& state) {
     steps = r.stats.steps;
   }
   state.counters["steps"] = static_cast<double>(steps);
-  // Simulated seconds per wall second: the real-time factor.
   state.counters["real_time_factor"] =
       benchmark::Counter(spec.simulation.t_end * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
+
+void BM_KundurFault20s(benchmark::State& state) { time_runs(state, kundur("fault.yaml")); }
 BENCHMARK(BM_KundurFault20s)->Unit(benchmark::kMillisecond);
+
+// The paper's first system (reconstructed), case A with both TCSC modules and the pole-shift
+// controller: issue 7's target is 500x real time.
+void BM_ThreeAreaA20s(benchmark::State& state) {
+  const auto spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/three_area/A.yaml",
+                                  {state.range(0) == 0 ? "controllers.pod.type=none" : "controllers.pod.type=pole_shift"});
+  state.SetLabel(state.range(0) == 0 ? "no controller" : "pole_shift");
+  time_runs(state, spec);
+}
+BENCHMARK(BM_ThreeAreaA20s)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_KundurEig(benchmark::State& state) {
   const auto spec = kundur("st1a.yaml");

@@ -47,11 +47,12 @@ struct LimitModes {
 };
 
 struct StaticClamp : LimitModes {
-  // A tiny hysteresis band around each limit (relative 1e-9): a signal that sits exactly on the
+  // A tiny hysteresis band around each limit (relative 1e-12): a signal that sits exactly on the
   // limit for a while (an upstream block clamped at the same value, a held sample equal to the
   // limit) would otherwise make the root function identically zero, which IDA's root finder
-  // rejects ("root found at and very near t"). Engaging 1e-9 late changes nothing physical.
-  static double band(double limit) { return 1e-9 * std::max(1.0, std::fabs(limit)); }
+  // rejects ("root found at and very near t": it tests for exact zeros). Engaging 1e-12 late
+  // changes nothing physical.
+  static double band(double limit) { return 1e-12 * std::max(1.0, std::fabs(limit)); }
 
   template <class S, class H, class L>
   S out(const S& u, const H& hi, const L& lo) const {

@@ -195,3 +195,55 @@ TEST(ThreeArea, ModalStructureOfTableI) {
   EXPECT_EQ(per_area[1], 1);
   EXPECT_EQ(per_area[2], 1);
 }
+
+// Every disturbance of Table II with each supplementary controller on the TCSCs runs the paper's
+// 20 s: the controller acts on both modules within the dkB limits, and after the disturbance
+// (A-D leave the network as it was) the 7-9 flow oscillates about its pre-disturbance value.
+struct ControlCase {
+  const char* file;
+  const char* controller;
+};
+
+class ThreeAreaControl : public ::testing::TestWithParam<ControlCase> {};
+
+TEST_P(ThreeAreaControl, RunsTwentySecondsWithTheController) {
+  const auto c = GetParam();
+  const auto spec = io::load_case(case_path(c.file), {std::string("controllers.pod.type=") + c.controller});
+  auto m = app::build_model(spec);
+  app::Recorder rec(*m.system, {"line.L7_9a.p_mw", "line.L7_9b.p_mw", "tcsc.*.dkb", "tcsc.*.kb"});
+  engine::Simulator sim(*m.system, {.rtol = spec.simulation.rtol, .atol = spec.simulation.atol, .record_dt = 0.02});
+  const auto res = sim.run(0.0, spec.simulation.t_end, m.y0, m.yp0, rec.observer());
+  ASSERT_TRUE(res.ok) << res.message;
+  const auto ts = rec.series();
+  EXPECT_DOUBLE_EQ(ts.t.back(), 20.0);
+  const int pa = ts.column("line.L7_9a.p_mw"), pb = ts.column("line.L7_9b.p_mw");
+  const int da = ts.column("tcsc.TCSC_a.dkb"), db = ts.column("tcsc.TCSC_b.dkb");
+  const int ka = ts.column("tcsc.TCSC_a.kb");
+  double dkb_peak = 0, mean_late = 0;
+  int n_late = 0;
+  for (size_t k = 0; k < ts.t.size(); ++k) {
+    const auto& row = ts.rows[k];
+    EXPECT_NEAR(row[pa], row[pb], 1e-6);   // the two circuits and modules are identical
+    EXPECT_NEAR(row[da], row[db], 1e-12);  // one controller drives both modules
+    EXPECT_LE(std::fabs(row[da]), 0.5 + 1e-6);
+    dkb_peak = std::max(dkb_peak, std::fabs(row[da]));
+    if (std::string(c.controller) == "none") EXPECT_NEAR(row[ka], 1.75, 1e-6);
+    if (ts.t[k] >= 15.0) mean_late += row[pa] + row[pb], ++n_late;
+  }
+  if (std::string(c.controller) != "none") EXPECT_GT(dkb_peak, 0.01) << "the controller never acted";
+  if (std::string(c.file) != std::string("E.yaml")) {
+    const double p0 = ts.rows[0][pa] + ts.rows[0][pb];
+    EXPECT_NEAR(mean_late / n_late, p0, 0.1 * std::fabs(p0)) << "not back about the operating point";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ThreeAreaControl,
+    ::testing::Values(ControlCase{"A.yaml", "none"}, ControlCase{"A.yaml", "lead_lag"}, ControlCase{"A.yaml", "pole_shift"},
+                      ControlCase{"B.yaml", "none"}, ControlCase{"B.yaml", "lead_lag"}, ControlCase{"B.yaml", "pole_shift"},
+                      ControlCase{"C.yaml", "none"}, ControlCase{"C.yaml", "lead_lag"}, ControlCase{"C.yaml", "pole_shift"},
+                      ControlCase{"D.yaml", "none"}, ControlCase{"D.yaml", "lead_lag"}, ControlCase{"D.yaml", "pole_shift"},
+                      ControlCase{"E.yaml", "none"}, ControlCase{"E.yaml", "lead_lag"}, ControlCase{"E.yaml", "pole_shift"}),
+    [](const auto& info) {
+      return std::string(1, info.param.file[0]) + "_" + info.param.controller;
+    });

@@ -267,3 +267,19 @@ TEST(TcscPhasor, RejectsFiringLimitsInsideTheResonance) {
   s.kb_ref = 3.5;  // needs alpha < 148
   EXPECT_THROW(tcsc::TcscPhasor(s, "A", "B", 60, 529, 100), std::invalid_argument);
 }
+
+TEST(TcscPhasor, DkbRestingExactlyOnItsLimitDoesNotStallTheRootFinder) {
+  // The supplementary controller's own output limit equal to the module's dkB limit holds dkB
+  // exactly on it: the clamp's root function must not be identically zero when another root
+  // (here the firing-order limit) fires, or IDA refuses ("root found at and very near t").
+  tcsc::BoostControlParams p;
+  p.alpha_min_deg = 150.0;  // kB(150 deg) = 2.18 < 1.75 + 0.5: the order limit is reached too
+  p.dkb_max = 0.5;
+  Rig r(p);
+  r.dkb->add_step(0.2, 0.5);
+  r.dkb->add_step(1.5, -0.5);
+  auto o = r.run(4.0);
+  ASSERT_TRUE(o.res.ok) << o.res.message;
+  EXPECT_NEAR(at(o, o.kb, 1.4), kPaper.kb((180.0 - 150.0) * M_PI / 180), 1e-5);
+  EXPECT_GE(o.res.stats.root_events, 2);
+}
