@@ -41,11 +41,13 @@ lines:
 
 # Step-up transformers: 0 + j0.15 pu on 900 MVA (20/230 kV), off-nominal ratio 1.0 [C][D];
 # connections G1 1-5, G2 2-6, G3 3-11, G4 4-10 [D]. The tap side (from) is the generator side.
+# Windings (zero sequence only; the sources give none): the usual generator step-up connection,
+# delta on the generator side, grounded wye on the 230 kV side.
 transformers:
-  - {id: T1_5,  from: "1", to: "5",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
-  - {id: T2_6,  from: "2", to: "6",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
-  - {id: T3_11, from: "3", to: "11", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
-  - {id: T4_10, from: "4", to: "10", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
+  - {id: T1_5,  from: "1", to: "5",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
+  - {id: T2_6,  from: "2", to: "6",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
+  - {id: T3_11, from: "3", to: "11", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
+  - {id: T4_10, from: "4", to: "10", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
 
 shunts:                  # capacitor banks, Mvar at 1 pu [C] Table 8 (Qc)
   - {id: C7, bus: "7", q_mvar: 200}

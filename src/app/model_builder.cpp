@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -10,10 +11,13 @@
 #include "control/registry.hpp"
 #include "grid/branch_meter.hpp"
 #include "grid/bus_fault.hpp"
+#include "grid/fault_equivalent.hpp"
+#include "grid/faulted_line.hpp"
 #include "grid/phasor_branch.hpp"
 #include "grid/phasor_bus.hpp"
 #include "grid/phasor_load.hpp"
 #include "grid/phasor_shunt.hpp"
+#include "grid/sequence_network.hpp"
 #include "io/input_error.hpp"
 
 namespace tcsim::app {
@@ -29,33 +33,96 @@ namespace {
 // Builder-side lookup of the components disturbances act on.
 struct Registry {
   std::map<std::string, grid::PhasorBranch*> branches;
+  std::map<std::string, std::function<void(double, bool)>> breakers;  // every branch, faulted lines too
   std::map<std::string, grid::PhasorLoad*> loads;
 };
 
-void add_disturbance(const io::DisturbanceSpec& d, const io::CaseSpec& spec, engine::System& sys,
-                     Registry& reg, GeneratorControls& gens) {
-  auto need = [&](const std::string& value, const char* key) {
-    if (value.empty()) bad(d.where, key, fmt::format("required for a {} disturbance", d.type));
-  };
-  if (d.type == "bus_fault") {
-    need(d.bus, "bus");
+// A line_fault's fault point, fixed before the network components are made (its line becomes a
+// grid::FaultedLine and the point an extra bus `<line id>@<km>`).
+struct FaultPoint {
+  grid::LineSplit split;
+  std::string node;
+};
+
+void need_key(const io::DisturbanceSpec& d, const std::string& value, const char* key) {
+  if (value.empty()) bad(d.where, key, fmt::format("required for a {} disturbance", d.type));
+}
+
+FaultPoint fault_point(const io::DisturbanceSpec& d, const grid::Network& net) {
+  need_key(d, d.branch, "branch");
+  const int b = net.branch(d.branch);
+  const grid::Branch& line = net.branches[b];
+  if (line.kind != grid::Branch::Kind::Line)
+    bad(d.where, "branch", fmt::format("'{}' is a transformer; a line_fault needs a line", d.branch));
+  if (!line.in_service) bad(d.where, "branch", fmt::format("line '{}' is out of service at t = 0", d.branch));
+  if (d.distance_km.has_value() == d.distance_pct.has_value())
+    bad(d.where, "distance_km", "give exactly one of distance_km and distance_pct");
+  double frac = 0;
+  std::string node;
+  if (d.distance_km) {
+    if (!(line.length_km > 0))
+      bad(d.where, "distance_km", fmt::format("line '{}' has no length_km; use distance_pct", d.branch));
+    if (!(*d.distance_km > 0 && *d.distance_km < line.length_km))
+      bad(d.where, "distance_km", fmt::format("must lie inside line '{}': 0 < distance_km < {} km, got {}",
+                                              d.branch, line.length_km, *d.distance_km));
+    frac = *d.distance_km / line.length_km;
+    node = fmt::format("{}@{}", d.branch, *d.distance_km);
+  } else {
+    frac = *d.distance_pct / 100.0;
+    node = fmt::format("{}@{}%", d.branch, *d.distance_pct);
+  }
+  if (net.bus_index.count(node)) bad(d.where, "branch", fmt::format("bus id '{}' already exists", node));
+  return {grid::split_line(net, b, frac), node};
+}
+
+// Positive-sequence equivalent of the fault (r_pu/x_pu, rg_pu/xg_pu, phases) at bus `k` of `net`.
+// Three-phase faults need no sequence networks.
+grid::FaultEquivalent fault_at(const io::DisturbanceSpec& d, const grid::Network& net,
+                               const Eigen::VectorXcd& v, int k) {
+  const grid::FaultPhases ph = grid::parse_fault_phases(d.phases);
+  const std::complex<double> zf(d.r_pu, d.x_pu), zg(d.rg_pu, d.xg_pu);
+  if (ph.kind == grid::FaultKind::ThreePhase) return grid::fault_equivalent(ph, zf, zg, {}, {});
+  for (const auto& g : net.generators)
+    if (!g.z2) bad(d.where, "phases", fmt::format("an unbalanced fault needs machine data for generator '{}'", g.id));
+  const auto z2 = grid::thevenin_impedance(grid::negative_sequence_network(net, v), k);
+  const auto z0 = grid::thevenin_impedance(grid::zero_sequence_network(net), k);
+  return grid::fault_equivalent(ph, zf, zg, z2, z0);
+}
+
+void add_disturbance(const io::DisturbanceSpec& d, const io::CaseSpec& spec, const grid::Network& net,
+                     const Eigen::VectorXcd& v, const std::map<std::string, FaultPoint>& points,
+                     engine::System& sys, Registry& reg, GeneratorControls& gens) {
+  auto need = [&](const std::string& value, const char* key) { need_key(d, value, key); };
+  if (d.type != "line_fault" && (d.distance_km || d.distance_pct))
+    bad(d.where, d.distance_km ? "distance_km" : "distance_pct", "only applies to line_fault");
+  if (d.type == "bus_fault" || d.type == "line_fault") {
+    if (d.type == "bus_fault") need(d.bus, "bus");
     if (d.duration_s.has_value() == d.duration_cycles.has_value())
       bad(d.where, "duration_s", "give exactly one of duration_s and duration_cycles");
     const double dur = d.duration_s ? *d.duration_s : *d.duration_cycles / spec.base.f_hz;
     if (!(dur > 0)) bad(d.where, d.duration_s ? "duration_s" : "duration_cycles", "must be > 0");
-    // A bolted fault still needs a finite admittance for the algebraic network equations.
-    std::complex<double> z(d.r_pu, d.x_pu);
-    if (std::abs(z) < 1e-6) z = {1e-6, 0.0};
-    sys.emplace<grid::BusFault>(d.id, d.bus, z, d.t_s, d.t_s + dur);
+    grid::FaultEquivalent eq;
+    std::string bus = d.bus;
+    if (d.type == "bus_fault") {
+      eq = fault_at(d, net, v, net.bus(d.bus));
+    } else {
+      const FaultPoint& fp = points.at(d.id);
+      const grid::Network split = grid::with_split(net, fp.split, fp.node);
+      Eigen::VectorXcd vs(split.buses.size());
+      vs << v, std::complex<double>{};  // no load at the fault node
+      eq = fault_at(d, split, vs, static_cast<int>(split.buses.size()) - 1);
+      bus = fp.node;
+    }
+    sys.emplace<grid::BusFault>(d.id, bus, eq, d.t_s, d.t_s + dur);
   } else if (d.type == "branch_trip" || d.type == "branch_close") {
     need(d.branch, "branch");
-    auto* br = reg.branches.at(d.branch);
+    const auto& br = reg.breakers.at(d.branch);
     const bool trip = d.type == "branch_trip";
-    br->add_switching(d.t_s, !trip);
+    br(d.t_s, !trip);
     if (d.reclose_after_s) {
       if (!trip) bad(d.where, "reclose_after_s", "only applies to branch_trip");
       if (!(*d.reclose_after_s > 0)) bad(d.where, "reclose_after_s", "must be > 0");
-      br->add_switching(d.t_s + *d.reclose_after_s, true);
+      br(d.t_s + *d.reclose_after_s, true);
     }
   } else if (d.type == "load_step" || d.type == "load_rejection") {
     need(d.load, "load");
@@ -150,9 +217,31 @@ Model build_model(const io::CaseSpec& spec) {
   const double S = m.net.s_base_mva;
 
   for (size_t b = 0; b < m.net.buses.size(); ++b) sys.emplace<grid::PhasorBus>(m.net.buses[b].id, m.pf.v[b]);
+  // Faults along lines: their lines are split at the fault point (grid/faulted_line.hpp).
+  std::map<std::string, FaultPoint> points;  // by disturbance id
+  std::map<std::string, const FaultPoint*> faulted;  // by line id
+  for (const auto& d : spec.disturbances) {
+    if (d.type != "line_fault") continue;
+    const auto& fp = points.emplace(d.id, fault_point(d, m.net)).first->second;
+    if (!faulted.emplace(d.branch, &fp).second)
+      bad(d.where, "branch", fmt::format("line '{}' already has a line_fault; one fault point per line", d.branch));
+  }
   Registry reg;
-  for (const auto& br : m.net.branches)
-    reg.branches[br.id] = &sys.emplace<grid::PhasorBranch>(br, m.net.buses[br.from].id, m.net.buses[br.to].id, S);
+  for (const auto& br : m.net.branches) {
+    const std::string &from = m.net.buses[br.from].id, &to = m.net.buses[br.to].id;
+    if (auto it = faulted.find(br.id); it != faulted.end()) {
+      // The fault node starts at its power-flow voltage: the split circuit has no charging there,
+      // so the voltage divides along the series impedance, V = (1 - d) V_from + d V_to.
+      const double f = it->second->split.fraction;
+      sys.emplace<grid::PhasorBus>(it->second->node, (1.0 - f) * m.pf.v[br.from] + f * m.pf.v[br.to]);
+      auto* fl = &sys.emplace<grid::FaultedLine>(m.net, it->second->split, it->second->node);
+      reg.breakers[br.id] = [fl](double t, bool closed) { fl->add_switching(t, closed); };
+      continue;
+    }
+    auto* pb = &sys.emplace<grid::PhasorBranch>(br, from, to, S);
+    reg.branches[br.id] = pb;
+    reg.breakers[br.id] = [pb](double t, bool closed) { pb->add_switching(t, closed); };
+  }
   for (const auto& sh : m.net.shunts) sys.emplace<grid::PhasorShunt>(sh.id, m.net.buses[sh.bus].id, sh.y);
   for (const auto& ld : m.net.loads)
     reg.loads[ld.id] = &sys.emplace<grid::PhasorLoad>(ld.id, m.net.buses[ld.bus].id, ld.s, std::abs(m.pf.v[ld.bus]),
@@ -160,7 +249,7 @@ Model build_model(const io::CaseSpec& spec) {
   GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, controller_actuators(spec));
   add_meters(spec, sys, reg);
   add_controllers(spec, sys);
-  for (const auto& d : spec.disturbances) add_disturbance(d, spec, sys, reg, gens);
+  for (const auto& d : spec.disturbances) add_disturbance(d, spec, m.net, m.pf.v, points, sys, reg, gens);
 
   finalise_with_locations(spec, sys);
   sys.initialise(m.y0, m.yp0);

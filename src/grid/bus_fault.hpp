@@ -1,33 +1,31 @@
-// Three-phase bus fault through an impedance, on at t_on and cleared at t_off (timed events, so
-// the solver lands on both instants exactly; nothing is ramped). While on, the fault draws
-// I = V / Z_f from the bus.
+// Shunt fault at a bus, on at t_on and cleared at t_off (timed events on an engine::Schedule, so
+// the solver lands on both instants; nothing is ramped). While on, the fault draws I1 = Y_eq V
+// from the bus, Y_eq the positive-sequence equivalent of the fault (grid/fault_equivalent.hpp):
+// 1/Zf for a three-phase fault, the negative- and zero-sequence networks folded in for an
+// unbalanced one. Signals fault.<id>.ia_pu, ib_pu, ic_pu: phase-current magnitudes at the fault
+// (pu of the system-base current) recovered from I1 and the sequence ratios; 0 while off.
 #pragma once
 
 #include <complex>
 
 #include "engine/block.hpp"
+#include "engine/schedule.hpp"
+#include "grid/fault_equivalent.hpp"
 
 namespace tcsim::grid {
 
 class BusFault : public engine::Block<BusFault, 2, 2> {
  public:
+  BusFault(std::string id, std::string bus, const FaultEquivalent& eq, double t_on, double t_off);
+  // Three-phase fault through z_pu.
   BusFault(std::string id, std::string bus, std::complex<double> z_pu, double t_on, double t_off)
-      : Block(std::move(id)), bus_(std::move(bus)), y_(1.0 / z_pu), t_on_(t_on), t_off_(t_off) {}
+      : BusFault(std::move(id), std::move(bus), fault_equivalent({}, z_pu, {}, {}, {}), t_on, t_off) {}
   std::string kind() const override { return "fault"; }
   void declare(engine::Layout&) override {}
   void connect(const engine::Layout& l) override;
   void initialise(double*, double*) override { on_ = false; }
-  double next_event_time(double t) const override {
-    if (t < t_on_) return t_on_;
-    if (t < t_off_) return t_off_;
-    return engine::kNever;
-  }
-  bool on_time_event(double t, double*, double*) override {
-    const bool before = on_;
-    if (t == t_on_) on_ = true;
-    if (t == t_off_) on_ = false;
-    return on_ != before;
-  }
+  double next_event_time(double t) const override { return switching_.next_after(t); }
+  bool on_time_event(double t, double*, double*) override;
   template <class S>
   void eval(double, const S* x, const S*, S* f) const {
     if (!on_) return;
@@ -35,12 +33,17 @@ class BusFault : public engine::Block<BusFault, 2, 2> {
     f[1] = y_.real() * x[1] + y_.imag() * x[0];
   }
   bool on() const { return on_; }
+  const FaultEquivalent& equivalent() const { return equiv_; }
+
+  void signal_names(std::vector<std::string>& names) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override;
 
  private:
   std::string bus_;
+  FaultEquivalent equiv_;
   std::complex<double> y_;
-  double t_on_, t_off_;
   bool on_ = false;
+  engine::Schedule<bool> switching_;  // on / off
 };
 
 }  // namespace tcsim::grid

@@ -30,6 +30,13 @@ bool finite(double x) {
   return std::isfinite(x);
 }
 
+Winding winding(const std::string& w) {
+  if (w == "yn") return Winding::GroundedWye;
+  if (w == "y") return Winding::Wye;
+  if (w == "d") return Winding::Delta;
+  throw NetworkError(fmt::format("unknown winding connection '{}' (yn, y or d)", w));
+}
+
 }  // namespace
 
 int Network::bus(const std::string& id) const {
@@ -127,6 +134,12 @@ Network build_network(const io::CaseSpec& spec) {
     // n identical circuits in parallel: admittances add.
     br.y_series = static_cast<double>(l.circuits) / z;
     br.b_shunt = static_cast<double>(l.circuits) * l.b_total();
+    const cplx z0{l.r0_total(), l.x0_total()};
+    if (std::abs(z0) == 0.0 || !finite(z0.real()) || !finite(z0.imag()))
+      fail(l.where, fmt::format("line '{}' has zero or non-finite zero-sequence impedance", l.id));
+    br.y0_series = static_cast<double>(l.circuits) / z0;
+    br.b0_shunt = static_cast<double>(l.circuits) * l.b0_total();
+    br.length_km = l.length_km.value_or(0.0);
     br.in_service = l.in_service;
     add_branch(std::move(br), l.where);
   }
@@ -146,12 +159,16 @@ Network build_network(const io::CaseSpec& spec) {
     br.y_series = 1.0 / z;
     br.tap = tr.tap_pu;
     br.phase_rad = tr.phase_deg * kDegToRad;
+    br.y0_series = br.y_series;  // zero-sequence leakage = positive-sequence leakage
+    br.from_winding = winding(tr.from_winding);
+    br.to_winding = winding(tr.to_winding);
     br.in_service = tr.in_service;
     add_branch(std::move(br), tr.where);
   }
   for (const auto& s : spec.shunts) {
     // y = g + jb absorbs |V|²(g - jb): at 1 pu it consumes p_mw and injects q_mvar (capacitive).
-    net.shunts.push_back({s.id, bus_of(s.bus, s.where), cplx{s.p_mw, s.q_mvar} / s_base});
+    const cplx y = cplx{s.p_mw, s.q_mvar} / s_base;
+    net.shunts.push_back({s.id, bus_of(s.bus, s.where), y, s.grounded ? y : cplx{}});
   }
   for (const auto& l : spec.loads) {
     net.loads.push_back({l.id, bus_of(l.bus, l.where), cplx{l.p_mw, l.q_mvar} / s_base, l.p_model,
@@ -167,7 +184,15 @@ Network build_network(const io::CaseSpec& spec) {
     slacks += g.slack ? 1 : 0;
     net.generators.push_back({g.id, bus_of(g.bus, g.where), g.p_mw / s_base, g.v_pu, g.slack,
                               g.angle_deg * kDegToRad, g.q_min_mvar / s_base,
-                              g.q_max_mvar / s_base});
+                              g.q_max_mvar / s_base, std::nullopt, std::nullopt});
+    if (g.machine) {
+      // Machine base to system base as the machine model does it: z_sys = z (S_sys/S_m) (V_m/V_bus)².
+      const auto& m = *g.machine;
+      const double kv = m.V_kv / net.buses[net.generators.back().bus].v_base_kv;
+      const double k = kv * kv * s_base / m.S_mva;
+      net.generators.back().z2 = cplx{m.Ra_pu, m.x2()} * k;
+      if (m.neutral_grounded) net.generators.back().z0 = cplx{m.Ra_pu, m.x0() + 3.0 * m.Xn_pu} * k;
+    }
   }
   if (slacks != 1)
     throw NetworkError(

@@ -6,6 +6,7 @@
 
 #include <Eigen/SparseCore>
 #include <complex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -42,6 +43,10 @@ struct Bus {
 // (the standard model, e.g. MATPOWER manual §3.2):
 //   y_ff = y/t²,  y_ft = -y/conj(a),  y_tf = -y/a,  y_tt = y.
 // With φ ≠ 0 the branch is not reciprocal (y_ft ≠ y_tf).
+// Zero-sequence data (grid/sequence_network.hpp uses it): series admittance and charging of the
+// line, leakage and winding connections of the transformer.
+enum class Winding { GroundedWye, Wye, Delta };
+
 struct Branch {
   enum class Kind { Line, Transformer };
   std::string id;
@@ -54,13 +59,18 @@ struct Branch {
   long circuits = 1;
   bool in_service = true;
   cplx y_ff{}, y_ft{}, y_tf{}, y_tt{};
+  cplx y0_series{};        // zero sequence, all circuits together
+  double b0_shunt = 0;     // zero-sequence charging, all circuits (lines)
+  Winding from_winding = Winding::GroundedWye, to_winding = Winding::GroundedWye;
+  double length_km = 0;    // 0 = not given (lines given by totals)
 };
 
 // Constant-impedance shunt: admittance at 1 pu voltage; q_mvar > 0 (capacitive) gives b > 0.
 struct Shunt {
   std::string id;
   int bus = -1;
-  cplx y{};  // g + jb, pu; absorbs S = |V|² conj(y)
+  cplx y{};   // g + jb, pu; absorbs S = |V|² conj(y)
+  cplx y0{};  // zero-sequence admittance (grounded-wye bank: y; otherwise 0)
 };
 
 // Load at its power-flow operating point (the power flow treats it as constant power; the
@@ -81,6 +91,9 @@ struct Generator {
   bool slack = false;
   double angle_rad = 0.0;  // slack angle
   double q_min_pu = -1e7, q_max_pu = 1e7;
+  // Sequence impedances of the machine, system base (absent without machine data; z0 also when
+  // the neutral is ungrounded).
+  std::optional<cplx> z2, z0;
 };
 
 struct Network {

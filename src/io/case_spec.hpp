@@ -43,11 +43,19 @@ struct BusSpec {
 
 // A pi-section line. Either totals (r_pu, x_pu, b_pu on the system base) or per-km values times
 // length_km; `circuits` identical parallel circuits.
+// Zero-sequence data (for unbalanced faults) in the same two forms; when absent, the usual
+// planning ratios for an overhead line with earth return: R0 = 3 R1, X0 = 3 X1, B0 = 0.6 B1
+// (zero-sequence reactance about three times the positive-sequence one, e.g. Grainger & Stevenson,
+// Power System Analysis, ch. 11 sequence circuits of lines; Anderson, Analysis of Faulted Power
+// Systems, ch. 4 typical line data). Typical values only: give r0/x0/b0 when known. Mutual
+// coupling between parallel circuits is neglected. The negative sequence equals the positive.
 struct LineSpec {
   std::string id, from, to;
   std::optional<double> length_km;
   double r_pu = 0, x_pu = 0, b_pu = 0;                       // totals, per circuit
   double r_pu_per_km = 0, x_pu_per_km = 0, b_pu_per_km = 0;  // used when length_km is set
+  std::optional<double> r0_pu, x0_pu, b0_pu;                 // zero sequence, totals per circuit
+  std::optional<double> r0_pu_per_km, x0_pu_per_km, b0_pu_per_km;
   long circuits = 1;
   bool in_service = true;
   SourceLoc where;
@@ -63,22 +71,45 @@ struct LineSpec {
     v.num("r_pu_per_km", r_pu_per_km, {.def = 0.0, .min = 0, .doc = "resistance per km"});
     v.num("x_pu_per_km", x_pu_per_km, {.def = 0.0, .doc = "reactance per km"});
     v.num("b_pu_per_km", b_pu_per_km, {.def = 0.0, .min = 0, .doc = "susceptance per km"});
+    v.optional("r0_pu", r0_pu, Num{.min = 0, .doc = "zero-sequence resistance per circuit (default 3 r_pu)"});
+    v.optional("x0_pu", x0_pu, Num{.doc = "zero-sequence reactance per circuit (default 3 x_pu)"});
+    v.optional("b0_pu", b0_pu, Num{.min = 0, .doc = "zero-sequence total susceptance per circuit (default 0.6 b_pu)"});
+    v.optional("r0_pu_per_km", r0_pu_per_km, Num{.min = 0, .doc = "zero-sequence resistance per km (default 3 r_pu_per_km)"});
+    v.optional("x0_pu_per_km", x0_pu_per_km, Num{.doc = "zero-sequence reactance per km (default 3 x_pu_per_km)"});
+    v.optional("b0_pu_per_km", b0_pu_per_km, Num{.min = 0, .doc = "zero-sequence susceptance per km (default 0.6 b_pu_per_km)"});
     v.integer("circuits", circuits, {.def = 1, .min = 1, .max = 16, .doc = "identical parallel circuits"});
     v.flag("in_service", in_service, {.def = true, .doc = "closed at t = 0"});
   }
   double r_total() const { return length_km ? r_pu_per_km * *length_km : r_pu; }
   double x_total() const { return length_km ? x_pu_per_km * *length_km : x_pu; }
   double b_total() const { return length_km ? b_pu_per_km * *length_km : b_pu; }
+  double r0_total() const { return seq0(r0_pu, r0_pu_per_km, 3.0 * r_total()); }
+  double x0_total() const { return seq0(x0_pu, x0_pu_per_km, 3.0 * x_total()); }
+  double b0_total() const { return seq0(b0_pu, b0_pu_per_km, 0.6 * b_total()); }
+
+ private:
+  double seq0(const std::optional<double>& total, const std::optional<double>& per_km, double def) const {
+    if (length_km) return per_km ? *per_km * *length_km : def;
+    return total ? *total : def;
+  }
 };
 
 // Two-winding transformer: series impedance on its own MVA base, off-nominal tap on the `from`
 // side (ratio t:1 with V_from = t * V_to at no load), phase shift of the from side.
+// Winding connections matter only for the zero sequence (unbalanced faults): yn = grounded wye,
+// y = ungrounded wye, d = delta. Zero-sequence circuit (Grainger & Stevenson, Power System
+// Analysis, ch. 11, zero-sequence equivalent circuits of three-phase transformers): yn-yn passes
+// through the leakage impedance; yn-d is the leakage impedance to ground on the yn side and open
+// on the d side; any other pair is open. Zero-sequence leakage = positive-sequence leakage.
+// Default yn-yn (transparent, as if no connection were known); a generator step-up is usually
+// d on the generator side and yn on the network side.
 struct TransformerSpec {
   std::string id, from, to;
   double s_mva = 100;  // base of r_pu, x_pu
   double r_pu = 0, x_pu = 0.1;
   double tap_pu = 1.0;
   double phase_deg = 0.0;
+  std::string from_winding = "yn", to_winding = "yn";
   bool in_service = true;
   SourceLoc where;
   template <class V> void fields(V& v) {
@@ -91,14 +122,19 @@ struct TransformerSpec {
     v.num("x_pu", x_pu, {.min = 0, .min_open = true, .doc = "leakage reactance, own base"});
     v.num("tap_pu", tap_pu, {.def = 1.0, .min = 0.5, .max = 1.5, .doc = "off-nominal ratio on the from side"});
     v.num("phase_deg", phase_deg, {.def = 0.0, .min = -90, .max = 90, .doc = "phase shift, from side leads"});
+    v.text("from_winding", from_winding, {.def = std::string("yn"), .choices = {"yn", "y", "d"}, .doc = "from-side connection: yn grounded wye, y ungrounded wye, d delta (zero sequence)"});
+    v.text("to_winding", to_winding, {.def = std::string("yn"), .choices = {"yn", "y", "d"}, .doc = "to-side connection (zero sequence)"});
     v.flag("in_service", in_service, {.def = true, .doc = "closed at t = 0"});
   }
 };
 
-// Fixed shunt: q_mvar > 0 is capacitive (reactive power injected at 1 pu voltage).
+// Fixed shunt: q_mvar > 0 is capacitive (reactive power injected at 1 pu voltage). The same
+// admittance in the negative sequence; in the zero sequence only when `grounded` (a grounded-wye
+// bank), otherwise (delta or ungrounded wye, the default) no zero-sequence path.
 struct ShuntSpec {
   std::string id, bus;
   double p_mw = 0, q_mvar = 0;
+  bool grounded = false;
   SourceLoc where;
   template <class V> void fields(V& v) {
     v.loc(where);
@@ -106,6 +142,7 @@ struct ShuntSpec {
     v.ref("bus", bus, {.kind = RefKind::Bus, .doc = "bus"});
     v.num("p_mw", p_mw, {.def = 0.0, .doc = "conductance load at 1 pu voltage"});
     v.num("q_mvar", q_mvar, {.def = 0.0, .doc = "reactive injection at 1 pu, capacitive positive"});
+    v.flag("grounded", grounded, {.def = false, .doc = "grounded-wye bank: same admittance in the zero sequence"});
   }
 };
 
@@ -197,15 +234,18 @@ struct RecordSpec {
 };
 
 // One timed disturbance. `type` selects which of the other keys apply (checked when the model is
-// built, with this entry's location): bus_fault (bus, r_pu/x_pu, duration_s or duration_cycles),
-// branch_trip (branch, optional reclose_after_s), branch_close (branch), load_step (load, dp_mw,
+// built, with this entry's location): bus_fault (bus, phases, r_pu/x_pu, rg_pu/xg_pu, duration_s
+// or duration_cycles), line_fault (the same on `branch`, a line, at distance_km or distance_pct
+// from its from end), branch_trip (branch, optional reclose_after_s), branch_close (branch), load_step (load, dp_mw,
 // dq_mvar), load_rejection (load, fraction), vref_step / pref_step (generator, delta_pu).
 struct DisturbanceSpec {
   std::string id;
   std::string type;
   double t_s = 1.0;
   std::string bus, branch, load, generator;
-  double r_pu = 0.0, x_pu = 0.0;
+  std::string phases = "abc";
+  double r_pu = 0.0, x_pu = 0.0, rg_pu = 0.0, xg_pu = 0.0;
+  std::optional<double> distance_km, distance_pct;
   std::optional<double> duration_s, duration_cycles, reclose_after_s;
   double dp_mw = 0.0, dq_mvar = 0.0;
   double fraction = 1.0;
@@ -214,16 +254,23 @@ struct DisturbanceSpec {
   template <class V> void fields(V& v) {
     v.loc(where);
     v.text("id", id, {.doc = "disturbance name"});
-    v.text("type", type, {.choices = {"bus_fault", "branch_trip", "branch_close", "load_step",
+    v.text("type", type, {.choices = {"bus_fault", "line_fault", "branch_trip", "branch_close", "load_step",
                                       "load_rejection", "vref_step", "pref_step"},
                           .doc = "what happens"});
     v.num("t_s", t_s, {.def = 1.0, .min = 0, .min_open = true, .doc = "instant, s"});
     v.ref("bus", bus, {.kind = RefKind::Bus, .required = false, .doc = "faulted bus (bus_fault)"});
-    v.ref("branch", branch, {.kind = RefKind::Branch, .required = false, .doc = "switched line or transformer"});
+    v.ref("branch", branch, {.kind = RefKind::Branch, .required = false, .doc = "switched line or transformer; faulted line (line_fault)"});
     v.ref("load", load, {.kind = RefKind::Load, .required = false, .doc = "stepped or rejected load"});
     v.ref("generator", generator, {.kind = RefKind::Generator, .required = false, .doc = "generator whose Vref/Pref steps"});
-    v.num("r_pu", r_pu, {.def = 0.0, .min = 0, .doc = "fault resistance, system base"});
-    v.num("x_pu", x_pu, {.def = 0.0, .min = 0, .doc = "fault reactance, system base (r = x = 0: 1e-6 pu)"});
+    v.text("phases", phases, {.def = std::string("abc"),
+                              .choices = {"abc", "abcg", "ag", "bg", "cg", "ab", "bc", "ca", "abg", "bcg", "cag"},
+                              .doc = "faulted phases (g = to ground); abc and abcg are the same in phasor mode"});
+    v.num("r_pu", r_pu, {.def = 0.0, .min = 0, .doc = "fault resistance, system base: per phase (abc, LLG), to ground (SLG), between the phases (LL)"});
+    v.num("x_pu", x_pu, {.def = 0.0, .min = 0, .doc = "fault reactance, system base, as r_pu (abc with r = x = 0: 1e-6 pu)"});
+    v.num("rg_pu", rg_pu, {.def = 0.0, .min = 0, .doc = "ground-path resistance of abg/bcg/cag faults (added to r_pu for SLG)"});
+    v.num("xg_pu", xg_pu, {.def = 0.0, .min = 0, .doc = "ground-path reactance, as rg_pu"});
+    v.optional("distance_km", distance_km, Num{.min = 0, .min_open = true, .doc = "line_fault: distance from the line's from end (line with length_km)"});
+    v.optional("distance_pct", distance_pct, Num{.min = 0, .max = 100, .min_open = true, .max_open = true, .doc = "line_fault: distance from the from end, % of the length"});
     v.optional("duration_s", duration_s, "fault duration, s");
     v.optional("duration_cycles", duration_cycles, "fault duration in cycles of the nominal frequency");
     v.optional("reclose_after_s", reclose_after_s, "branch_trip: reclose after this long, s");

@@ -18,6 +18,7 @@
 // is the same with (L_aq, L_1q, R_1q, L_2q, R_2q) and T'_q0, T''_q0, X'_q, X''_q.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -43,6 +44,18 @@ struct SyncMachineParams {
   // usual assumption when no q-axis curve exists); salient pole: the q-axis path is mostly air,
   // K_sq = 1.
   bool saturate_q = true;
+  // Sequence data for unbalanced faults (machine base). Defaults: X2 = (X''d + X''q)/2, the
+  // negative-sequence reactance of a machine with damper windings (IEC 60909-0, generators;
+  // Kundur §13.4 on unbalanced faults); X0 = Xl, since only stator leakage fluxes link the
+  // zero-sequence currents, X0 is of the order of the leakage reactance (Grainger & Stevenson,
+  // Power System Analysis, ch. 11, sequence circuits of the synchronous machine). The neutral is
+  // ungrounded by default (generators usually are, or through a high impedance behind a delta
+  // step-up), so the machine has no zero-sequence path; neutral_grounded adds 3 Xn to X0.
+  std::optional<double> X2_pu, X0_pu;
+  bool neutral_grounded = false;
+  double Xn_pu = 0.0;
+  double x2() const { return X2_pu ? *X2_pu : 0.5 * (Xd_pp_pu + Xq_pp_pu); }
+  double x0() const { return X0_pu ? *X0_pu : Xl_pu; }
 
   template <class V>
   void fields(V& v) {
@@ -66,6 +79,10 @@ struct SyncMachineParams {
     v.num("Bsat", Bsat, {.def = 0.0, .min = 0, .doc = "saturation exponent"});
     v.num("psiT1_pu", psiT1_pu, {.def = 0.8, .min = 0, .min_open = true, .doc = "air-gap flux where saturation starts"});
     v.flag("saturate_q", saturate_q, {.def = true, .doc = "round rotor: Laq saturates like Lad; false = salient pole (Ksq = 1)"});
+    v.optional("X2_pu", X2_pu, io::Num{.min = 0, .min_open = true, .doc = "negative-sequence reactance (default (X''d + X''q)/2)"});
+    v.optional("X0_pu", X0_pu, io::Num{.min = 0, .min_open = true, .doc = "zero-sequence reactance (default Xl)"});
+    v.flag("neutral_grounded", neutral_grounded, {.def = false, .doc = "neutral grounded (zero-sequence path at the terminal); default ungrounded"});
+    v.num("Xn_pu", Xn_pu, {.def = 0.0, .min = 0, .doc = "neutral grounding reactance (3 Xn adds to X0)"});
   }
 };
 
