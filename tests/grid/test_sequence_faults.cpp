@@ -37,7 +37,8 @@ std::array<double, 3> phase_domain(const Eigen::Matrix3cd& yf) {
   A << 1, 1, 1, 1, a2, a, 1, a, a2;
   const Eigen::Matrix3cd zabc = A * Eigen::Vector3cd(Z0, Z1, Z2).asDiagonal() * A.inverse();
   const Eigen::Vector3cd eabc = A * Eigen::Vector3cd(0, E, 0);
-  const Eigen::Vector3cd i = (Eigen::Matrix3cd::Identity() + yf * zabc).solve(yf * eabc);
+  const Eigen::Matrix3cd m = Eigen::Matrix3cd::Identity() + yf * zabc;
+  const Eigen::Vector3cd i = m.partialPivLu().solve(yf * eabc);
   return {std::abs(i[0]), std::abs(i[1]), std::abs(i[2])};
 }
 
