@@ -52,9 +52,7 @@ shunts:
   - {id: C, bus: L, q_mvar: 10, grounded: true}
 )";
 // The same line split by hand at 40 km from H: its charging moved to grounded banks at its ends.
-const char* kRigSplit = R"(buses:
-  - {id: M, v_kv: 230}
-lines:
+const char* kRigSplit = R"(lines:
   - {id: HM, from: H, to: M, length_km: 40, r_pu_per_km: 0.0001, x_pu_per_km: 0.001,
      r0_pu_per_km: 0.0003, x0_pu_per_km: 0.003, b0_pu_per_km: 0}
   - {id: ML, from: M, to: L, length_km: 60, r_pu_per_km: 0.0001, x_pu_per_km: 0.001,
@@ -64,6 +62,13 @@ shunts:
   - {id: CH, bus: H, q_mvar: 1, grounded: true}
   - {id: CL, bus: L, q_mvar: 1, grounded: true}
 )";
+
+// The rig with bus M of the manual split.
+std::string split_head() {
+  std::string h = kRigHead;
+  const std::string l = "  - {id: L, v_kv: 230}\n";
+  return h.replace(h.find(l), l.size(), l + "  - {id: M, v_kv: 230}\n");
+}
 
 std::string write_case(const std::string& name, const std::string& text) {
   const std::string dir = test::fresh_dir("unbalanced");
@@ -184,11 +189,11 @@ TEST(UnbalancedFaults, ThreePhaseSpellingsAreOneFault) {
 }
 
 TEST(LineFaults, MatchABusFaultOnAManuallySplitLine) {
-  const std::vector<std::string> sig = {"fault.F.*", "bus.L.v_pu", "bus.H.v_pu", "gen.G1.p_mw"};
+  const std::vector<std::string> sig = {"fault.F.ia_pu", "fault.F.ib_pu", "fault.F.ic_pu", "bus.L.v_pu", "bus.H.v_pu", "gen.G1.p_mw"};
   for (const std::string phases : {"ag", "bcg", "abc"}) {
     auto lf = run(std::string(kRigHead) + kRigLine,
                   "{id: F, type: line_fault, branch: HL, distance_km: 40, phases: " + phases + ", r_pu: 0.01, t_s: 0.1, duration_s: 0.08}", sig);
-    auto bf = run(std::string(kRigHead) + kRigSplit,
+    auto bf = run(split_head() + kRigSplit,
                   "{id: F, type: bus_fault, bus: M, phases: " + phases + ", r_pu: 0.01, t_s: 0.1, duration_s: 0.08}", sig);
     ASSERT_TRUE(lf.result.ok && bf.result.ok) << phases;
     ASSERT_EQ(lf.ts.t.size(), bf.ts.t.size());
@@ -205,10 +210,15 @@ TEST(LineFaults, MatchABusFaultOnAManuallySplitLine) {
 }
 
 TEST(LineFaults, LineSignalsAndTripOfTheWholeLine) {
-  auto r = run(std::string(kRigHead) + kRigLine,
+  // A second, healthy line HL2 keeps L fed once HL is open.
+  std::string lines = kRigLine;
+  const std::string shunts = "shunts:\n";
+  lines.insert(lines.find(shunts),
+               "  - {id: HL2, from: H, to: L, length_km: 100, r_pu_per_km: 0.0001, x_pu_per_km: 0.001, b_pu_per_km: 0.0002}\n");
+  auto r = run(std::string(kRigHead) + lines,
                "{id: F, type: line_fault, branch: HL, distance_pct: 40, phases: abg, t_s: 0.1, duration_cycles: 6},"
                "{id: T, type: branch_trip, branch: HL, t_s: 0.2}",
-               {"line.HL.*", "fault.F.*", "bus.HL@40%.v_pu", "bus.L.v_pu"});
+               {"line.HL.*", "line.HL2.p_mw", "fault.F.*", "bus.HL@40%.v_pu", "bus.L.v_pu"});
   ASSERT_TRUE(r.result.ok) << r.result.message;
   // Before the fault the line carries the load and the bank: flows at its two ends.
   const auto& pfb = r.model.pf.branches[r.model.net.branch("HL")];
@@ -216,10 +226,12 @@ TEST(LineFaults, LineSignalsAndTripOfTheWholeLine) {
   EXPECT_NEAR(r.at(0.1, "line.HL.p_to_mw", false), pfb.p_to_mw, 1e-6);
   EXPECT_GT(r.at(0.15, "fault.F.ia_pu"), 1.0);
   EXPECT_NEAR(r.at(0.15, "fault.F.ic_pu"), 0.0, 1e-9);  // abg: the healthy phase c carries no fault current
-  // Tripped: no flow, the load bus and the dead fault node fall to zero.
+  // Tripped: no flow at either end, the dead fault node at zero, HL2 carries the whole load.
   EXPECT_EQ(r.at(0.25, "line.HL.p_mw"), 0.0);
-  EXPECT_LT(r.at(0.25, "bus.L.v_pu"), 1e-9);
-  EXPECT_LT(r.at(0.25, "bus.HL@40%.v_pu"), 1e-9);
+  EXPECT_EQ(r.at(0.25, "line.HL.p_to_mw"), 0.0);
+  EXPECT_EQ(r.at(0.25, "bus.HL@40%.v_pu"), 0.0);
+  EXPECT_GT(r.at(0.25, "bus.L.v_pu"), 0.9);
+  EXPECT_GT(r.at(0.25, "line.HL2.p_mw"), 1.5 * r.at(0.1, "line.HL2.p_mw", false));
 }
 
 TEST(LineFaults, KundurLineFaultClearedByTrippingTheLineThroughTheCli) {
