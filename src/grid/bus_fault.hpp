@@ -4,6 +4,8 @@
 // 1/Zf for a three-phase fault, the negative- and zero-sequence networks folded in for an
 // unbalanced one. Signals fault.<id>.ia_pu, ib_pu, ic_pu: phase-current magnitudes at the fault
 // (pu of the system-base current) recovered from I1 and the sequence ratios; 0 while off.
+// Z2 and Z0 are those of the network at t = 0: a branch switched while the fault is on changes
+// the positive-sequence network but not the fault's sequence equivalent.
 #pragma once
 
 #include <complex>

@@ -43,12 +43,12 @@ struct BusSpec {
 
 // A pi-section line. Either totals (r_pu, x_pu, b_pu on the system base) or per-km values times
 // length_km; `circuits` identical parallel circuits.
-// Zero-sequence data (for unbalanced faults) in the same two forms; when absent, the usual
-// planning ratios for an overhead line with earth return: R0 = 3 R1, X0 = 3 X1, B0 = 0.6 B1
-// (zero-sequence reactance about three times the positive-sequence one, e.g. Grainger & Stevenson,
-// Power System Analysis, ch. 11 sequence circuits of lines; Anderson, Analysis of Faulted Power
-// Systems, ch. 4 typical line data). Typical values only: give r0/x0/b0 when known. Mutual
-// coupling between parallel circuits is neglected. The negative sequence equals the positive.
+// Zero-sequence data (for unbalanced faults) in the same two forms; when absent, R0 = 3 R1,
+// X0 = 3 X1, B0 = 0.6 B1: X0 ≈ 3 X1 is the usual planning figure for an overhead line with earth
+// return (how the zero-sequence impedance follows from conductor geometry and earth resistivity:
+// Anderson, Analysis of Faulted Power Systems, ch. 4; Grainger & Stevenson, Power System
+// Analysis, ch. 11). Rough values only: give r0/x0/b0 when known. Mutual coupling between
+// parallel circuits is neglected. The negative sequence equals the positive.
 struct LineSpec {
   std::string id, from, to;
   std::optional<double> length_km;
