@@ -70,8 +70,10 @@ std::string split_head() {
   return h.replace(h.find(l), l.size(), l + "  - {id: M, v_kv: 230}\n");
 }
 
+// One directory per test: ctest runs the tests of this file in parallel processes.
 std::string write_case(const std::string& name, const std::string& text) {
-  const std::string dir = test::fresh_dir("unbalanced");
+  const std::string dir =
+      test::fresh_dir(std::string("unbalanced_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   const std::string p = dir + "/" + name;
   std::ofstream(p) << text;
