@@ -8,9 +8,9 @@ extends: network.yaml
 name: three_area_B
 
 disturbances:
-  # TODO phases: abg -- the unbalanced-fault key is being added on another branch; until it lands
-  # this is a THREE-PHASE fault (identical to case A). Add `phases: abg` here when it does.
-  - {id: F7, type: bus_fault, bus: "7", t_s: 1.0, duration_cycles: 3, r_pu: 0.0, x_pu: 0.0}
+  # Phases a and b to ground, bolted, through the equivalent fault shunt of the negative- and
+  # zero-sequence networks at bus 7 (docs/case-format.md, disturbances.phases).
+  - {id: F7, type: bus_fault, bus: "7", phases: abg, t_s: 1.0, duration_cycles: 3, r_pu: 0.0, x_pu: 0.0}
 
 simulation:
   t_end: 20   # s [R] V-A

@@ -110,13 +110,16 @@ tcscs:
 
 # Step-up transformers 20/230 kV, 0 + j0.15 pu on 900 MVA, ratio 1.0 [K]; the same for G5, G6
 # (reconstruction: [R] gives all six machines the same 900 MVA, 20 kV rating). From = generator side.
+# Windings (for the unbalanced fault of case B; not in [R]): delta on the generator side, grounded
+# wye on the 230 kV side, the usual step-up connection; machine X2, X0 and the lines' zero-sequence
+# data take the documented defaults (X2 = (X''d + X''q)/2, X0 = Xl; R0, X0 = 3 R1, 3 X1, B0 = 0.6 B1).
 transformers:
-  - {id: T1_5,   from: "1",  to: "5",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
-  - {id: T2_6,   from: "2",  to: "6",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
-  - {id: T3_11,  from: "3",  to: "11", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
-  - {id: T4_10,  from: "4",  to: "10", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
-  - {id: T12_15, from: "12", to: "15", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
-  - {id: T13_16, from: "13", to: "16", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0}
+  - {id: T1_5,   from: "1",  to: "5",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
+  - {id: T2_6,   from: "2",  to: "6",  s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
+  - {id: T3_11,  from: "3",  to: "11", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
+  - {id: T4_10,  from: "4",  to: "10", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
+  - {id: T12_15, from: "12", to: "15", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
+  - {id: T13_16, from: "13", to: "16", s_mva: 900, r_pu: 0.0, x_pu: 0.15, tap_pu: 1.0, from_winding: d, to_winding: yn}
 
 # Shunt capacitors, Mvar at 1 pu: [R] Table III, cases A, B, E (C7, C9, C14 = -j350, -j500, -j220).
 shunts:

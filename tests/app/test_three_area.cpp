@@ -204,6 +204,8 @@ struct ControlCase {
   const char* controller;
 };
 
+void PrintTo(const ControlCase& c, std::ostream* os) { *os << c.file << " with " << c.controller; }
+
 class ThreeAreaControl : public ::testing::TestWithParam<ControlCase> {};
 
 TEST_P(ThreeAreaControl, RunsTwentySecondsWithTheController) {
@@ -227,10 +229,14 @@ TEST_P(ThreeAreaControl, RunsTwentySecondsWithTheController) {
     EXPECT_NEAR(row[da], row[db], 1e-12);  // one controller drives both modules
     EXPECT_LE(std::fabs(row[da]), 0.5 + 1e-6);
     dkb_peak = std::max(dkb_peak, std::fabs(row[da]));
-    if (std::string(c.controller) == "none") EXPECT_NEAR(row[ka], 1.75, 1e-6);
+    if (std::string(c.controller) == "none") {
+      EXPECT_NEAR(row[ka], 1.75, 1e-6);
+    }
     if (ts.t[k] >= 15.0) mean_late += row[pa] + row[pb], ++n_late;
   }
-  if (std::string(c.controller) != "none") EXPECT_GT(dkb_peak, 0.01) << "the controller never acted";
+  if (std::string(c.controller) != "none") {
+    EXPECT_GT(dkb_peak, 0.01) << "the controller never acted";
+  }
   if (std::string(c.file) != std::string("E.yaml")) {
     const double p0 = ts.rows[0][pa] + ts.rows[0][pb];
     EXPECT_NEAR(mean_late / n_late, p0, 0.1 * std::fabs(p0)) << "not back about the operating point";
