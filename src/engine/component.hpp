@@ -98,7 +98,9 @@ class Component {
   virtual bool relax_for_consistency() { return false; }
   // Timed events (fault on/off, breaker command, controller sample): next instant strictly after t.
   virtual double next_event_time(double /*t*/) const { return kNever; }
-  // Called at an instant returned by next_event_time; returns true if the equations changed.
+  // Called with an instant this component returned from next_event_time, exactly that value, and
+  // only when it falls within the instant tolerance of the instant being fired (System gathers
+  // the events of all components there); returns true if the equations changed.
   virtual bool on_time_event(double /*t*/, double* /*y*/, double* /*yp*/) { return false; }
 
   // --- outputs

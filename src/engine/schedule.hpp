@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/component.hpp"
+#include "engine/instant.hpp"
 
 namespace tcsim::engine {
 
@@ -16,7 +17,8 @@ class Schedule {
   void add(double t, Command c) { items_.emplace_back(t, std::move(c)); }
   bool empty() const { return items_.empty(); }
 
-  // The first instant strictly after t, or kNever.
+  // The first instant strictly after t, or kNever. An instant within the tolerance of t is
+  // returned too; System::next_event_time steps over it (it was applied with t).
   double next_after(double t) const {
     double next = kNever;
     for (const auto& [ti, c] : items_)
@@ -24,12 +26,13 @@ class Schedule {
     return next;
   }
 
-  // Calls f(command) for every command due at exactly t, in the order added; returns whether any was.
+  // Calls f(command) for every command due within the instant tolerance of t, in the order added;
+  // returns whether any was.
   template <class F>
   bool apply_at(double t, F&& f) const {
     bool any = false;
     for (const auto& [ti, c] : items_)
-      if (ti == t) {
+      if (same_instant(ti, t)) {
         f(c);
         any = true;
       }

@@ -1,5 +1,7 @@
 #include "engine/simulator.hpp"
 
+#include "engine/instant.hpp"
+
 #include <fmt/format.h>
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
@@ -208,10 +210,8 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
     if (obs.record) obs.record(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
   };
   double t = t0;
-  // One notion of "the same instant" for the record grid, timed events and roots.
-  auto same_instant = [](double a, double b) {
-    return std::fabs(a - b) <= 1e-10 * std::max(1.0, std::fabs(a));
-  };
+  // One notion of "the same instant" for the record grid, timed events and roots: same_instant
+  // (engine/instant.hpp). Timed events of all components within it are fired together.
   if (m.sys.settle_modes(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp))) {
     m.init_ida(t);
     const std::string err = m.calc_ic(t, t + 1e-3);

@@ -1,5 +1,7 @@
 #include "engine/system.hpp"
 
+#include "engine/instant.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -166,13 +168,24 @@ bool System::relax_for_consistency() {
 
 double System::next_event_time(double t) const {
   double next = kNever;
-  for (const auto& c : comps_) next = std::min(next, c->next_event_time(t));
+  for (const auto& c : comps_) {
+    // An instant within the tolerance of t is t itself (fired with it): step over it.
+    double e = c->next_event_time(t);
+    while (e != kNever && same_instant(e, t)) e = c->next_event_time(e);
+    next = std::min(next, e);
+  }
   return next;
 }
 
 bool System::on_time_event(double t, double* y, double* yp) {
+  // Gather: every component whose next event (from just before t) falls within the instant
+  // tolerance of t acts now, each called with its own instant so that it recognises it.
+  const double before = std::nextafter(t - instant_tolerance(t), -kNever);
   bool changed = false;
-  for (auto& c : comps_) changed = c->on_time_event(t, y, yp) || changed;
+  for (auto& c : comps_) {
+    const double e = c->next_event_time(before);
+    if (e != kNever && same_instant(e, t)) changed = c->on_time_event(e, y, yp) || changed;
+  }
   return changed;
 }
 

@@ -485,3 +485,59 @@ TEST(Engine, FailedReinitialisationReportsTheEventTime) {
   EXPECT_EQ(tr.t.back(), 0.5);  // rows up to the event were delivered
   EXPECT_NEAR(tr.y.back()[0], std::exp(-0.5), 1e-6);
 }
+
+#include "engine/schedule.hpp"
+
+TEST(Schedule, ApplyAtFiresEverythingWithinTheInstantTolerance) {
+  Schedule<int> s;
+  s.add(0.7 + 0.1, 1);  // 0.7999999999999999
+  s.add(0.8, 2);
+  s.add(0.9, 3);
+  std::vector<int> fired;
+  EXPECT_TRUE(s.apply_at(0.8, [&](int c) { fired.push_back(c); }));
+  EXPECT_EQ(fired, (std::vector<int>{1, 2}));
+  fired.clear();
+  EXPECT_TRUE(s.apply_at(0.7 + 0.1, [&](int c) { fired.push_back(c); }));
+  EXPECT_EQ(fired, (std::vector<int>{1, 2}));
+  EXPECT_FALSE(s.apply_at(0.85, [](int) {}));
+}
+
+namespace {
+
+// x' = u, u steps by 1 at t_e; records the instant it was told to act at.
+class StepAt : public Block<StepAt, 1, 1> {
+ public:
+  StepAt(std::string id, double te) : Block(std::move(id)), te_(te) {}
+  std::string kind() const override { return "test"; }
+  void declare(Layout& l) override { declare_own(l, {{"x", VarType::Differential}}); }
+  void connect(const Layout&) override {}
+  void initialise(double*, double*) override {}
+  template <class S>
+  void eval(double, const S*, const S* xp, S* f) const { f[0] = xp[0] - u_; }
+  double next_event_time(double t) const override { return t < te_ ? te_ : kNever; }
+  bool on_time_event(double t, double*, double*) override {
+    if (t != te_) return false;  // like a component that compares its own instant exactly
+    ++hits;
+    u_ = 1.0;
+    return true;
+  }
+  double te_, u_ = 0.0;
+  int hits = 0;
+};
+
+}  // namespace
+
+TEST(Engine, TimedEventsOfDifferentComponentsWithinTheToleranceFireAtOneInstant) {
+  System sys;
+  auto& a = sys.emplace<StepAt>("a", 0.7 + 0.1);
+  auto& b = sys.emplace<StepAt>("b", 0.8);
+  Trace tr;
+  auto res = simulate(sys, 1.0, tr, {.rtol = 1e-8, .atol = 1e-10, .record_dt = 0.01});
+  ASSERT_TRUE(res.ok) << res.message;
+  EXPECT_EQ(a.hits, 1);
+  EXPECT_EQ(b.hits, 1);
+  EXPECT_EQ(res.stats.time_events, 1);  // one instant
+  EXPECT_NEAR(tr.y.back()[0], 0.2, 1e-9);
+  EXPECT_NEAR(tr.y.back()[1], 0.2, 1e-9);
+  for (size_t k = 1; k < tr.t.size(); ++k) EXPECT_GE(tr.t[k] - tr.t[k - 1], 0.0);
+}
