@@ -365,6 +365,7 @@ int run_job(const JobOptions& o) {
   opt.rtol = sim_spec.rtol;
   opt.atol = sim_spec.atol;
   opt.max_step = sim_spec.max_step;
+  opt.max_num_steps = sim_spec.max_num_steps;
   opt.record_dt = spec->record.dt;
   engine::Simulator sim(sys, opt);
   engine::Observer obs = rec->observer();

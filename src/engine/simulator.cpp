@@ -121,6 +121,7 @@ struct Simulator::Impl {
       check(IDASetLinearSolver(mem, LS, A), "IDASetLinearSolver");
       check(IDASetJacFn(mem, jac_fn), "IDASetJacFn");
       if (opt.max_step > 0) check(IDASetMaxStep(mem, opt.max_step), "IDASetMaxStep");
+      check(IDASetMaxNumSteps(mem, opt.max_num_steps), "IDASetMaxNumSteps");
       // A switching event can move the network solution far (a line trip that islands an area):
       // give the consistent-initialisation Newton more room than IDA's defaults (10/4/5).
       check(IDASetMaxNumItersIC(mem, 50), "IDASetMaxNumItersIC");
@@ -271,6 +272,19 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       double tret = t;
       const int flag = IDASolve(m.mem, tout, &tret, m.y, m.yp, IDA_NORMAL);
       if (obs.progress) obs.progress(tret);
+      if (flag == IDA_TOO_MUCH_WORK) {
+        res.ok = false;
+        res.t_reached = tret;
+        res.message = fmt::format(
+            "IDA failed at t = {:.6f} s: IDA_TOO_MUCH_WORK, {} internal steps (max_num_steps) taken "
+            "without reaching the next output at t = {:.6f} s{}; raise max_num_steps "
+            "(simulation.max_num_steps in a case) or the step limit, or record less often; if the "
+            "solution is running away instead, see the worst residual equations:\n{}",
+            tret, m.opt.max_num_steps, tout,
+            m.opt.max_step > 0 ? fmt::format(" with max_step = {:g} s", m.opt.max_step) : "",
+            m.residual_summary(tret));
+        break;
+      }
       if (flag < 0) {
         res.ok = false;
         res.t_reached = tret;

@@ -19,6 +19,9 @@ struct SolverOptions {
   double max_step = 0.0;       // 0 = IDA's choice
   double record_dt = 0.01;     // observer is called on k * record_dt and at event instants
   int max_mode_iterations = 20;  // re-initialisation passes after one event before giving up
+  // IDA's limit on internal steps between two outputs (record instants, events); IDA's own
+  // default of 500 is far too low for a small max_step or a fine EMT step.
+  long max_num_steps = 100000;
 };
 
 struct RunStats {

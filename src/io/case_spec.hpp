@@ -174,6 +174,7 @@ struct SimulationSpec {
   std::string formulation = "phasor";
   double rtol = 1e-6, atol = 1e-8;
   double max_step = 0.0;  // s, 0 = solver's choice
+  long max_num_steps = 100000;
   long seed = 1;
   SourceLoc where;
   template <class V> void fields(V& v) {
@@ -183,6 +184,7 @@ struct SimulationSpec {
     v.num("rtol", rtol, {.def = 1e-6, .min = 1e-12, .max = 1e-1, .doc = "IDA relative tolerance"});
     v.num("atol", atol, {.def = 1e-8, .min = 1e-14, .max = 1e-1, .doc = "IDA absolute tolerance"});
     v.num("max_step", max_step, {.def = 0.0, .min = 0, .doc = "largest solver step, s (0 = unlimited)"});
+    v.integer("max_num_steps", max_num_steps, {.def = 100000, .min = 1, .doc = "most IDA internal steps between two outputs (record instants, events) before the run stops with IDA_TOO_MUCH_WORK"});
     v.integer("seed", seed, {.def = 1, .min = 0, .doc = "seed of every random source in the case"});
   }
 };

@@ -16,6 +16,7 @@ SyncMachine::SyncMachine(std::string id, const SyncMachineParams& params, const 
   k_v_ = setup.bus_v_kv > 0 ? p_.V_kv / setup.bus_v_kv : 1.0;
   k_i_ = (p_.S_mva / setup.s_system_mva) / k_v_;
   saturation_ = p_.Asat > 0;
+  torque_input_ = p_.mechanical_input == "torque";
 }
 
 void SyncMachine::set_operating_point(cplx v_terminal, cplx s_terminal) {

@@ -13,7 +13,8 @@
 //   gen.<id>.efd  field voltage E_fd in the EXCITER ("non-reciprocal", X_ad i_fd) base of Kundur
 //                 §8: E_fd = (L_adu / R_fd) e_fd, so E_fd = 1 gives 1 pu open-circuit terminal
 //                 voltage on the air-gap line. ST1A's output is fed in this unit.
-//   gen.<id>.pm   mechanical POWER, pu on the machine base; the torque is T_m = P_m / ω.
+//   gen.<id>.pm   mechanical POWER, pu on the machine base; the torque is T_m = P_m / ω. With
+//                 mechanical_input: torque the port is the torque T_m itself (constant when held).
 //
 // Rotor frame: q axis at angle δ in the network frame, d axis 90° behind it, so a network phasor
 // V = (v_d + j v_q) e^{j(δ - π/2)}; currents i_d, i_q are positive out of the machine (generator
@@ -119,6 +120,7 @@ class SyncMachine : public engine::Block<SyncMachine, 15, 13> {
   double k_v_ = 1.0;    // V_kv / V_bus_kv
   double k_i_ = 1.0;    // (S_mva / S_system) / k_v: machine-base current -> bus current
   bool saturation_ = false;  // Asat > 0
+  bool torque_input_ = false;  // mechanical_input: torque
   SatMode sat_mode_ = SatMode::Linear;
   double efd0_ = 0, pm0_ = 0, delta0_ = 0;
 
@@ -192,10 +194,12 @@ void SyncMachine::eval(double, const S* x, const S* xp, S* f) const {
   f[psi_1q] = xp[psi_1q] / wb + m.R_1q * i_1q;
   f[psi_2q] = xp[psi_2q] / wb + m.R_2q * i_2q;
 
-  // Motion (Kundur §3.9): 2H dω/dt = T_m − T_e − D Δω, dδ/dt = ω_base Δω, T_m = P_m / ω.
+  // Motion (Kundur §3.9): 2H dω/dt = T_m − T_e − D Δω, dδ/dt = ω_base Δω, T_m = P_m / ω
+  // (mechanical_input: power) or T_m = the port value (mechanical_input: torque).
   const S T_e = x[psi_d] * i_q - x[psi_q] * i_d;  // air-gap torque (Kundur eq. 3.117)
   f[delta] = xp[delta] - wb * (x[omega] - 1.0);
-  f[omega] = 2 * p_.H_s * xp[omega] - (x[pm] / x[omega] - T_e - p_.D_pu * (x[omega] - 1.0));
+  const S T_m = torque_input_ ? S(x[pm]) : S(x[pm] / x[omega]);
+  f[omega] = 2 * p_.H_s * xp[omega] - (T_m - T_e - p_.D_pu * (x[omega] - 1.0));
 
   // Injection into the bus, system base; the bus rows take the current drawn, i.e. minus it.
   const S i_r = i_d * sd + i_q * cd, i_i = -i_d * cd + i_q * sd;

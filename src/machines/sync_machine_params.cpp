@@ -48,6 +48,18 @@ AxisCircuit axis_from_standard(const char* ax, double X, double Xp, double Xpp, 
   return {a, tau_slow / k_slow, 1 / k_slow, tau_fast / k_fast, 1 / k_fast};
 }
 
+// Kundur's classical approximations (eqs. 4.16-4.23), inverted: each open-circuit time constant
+// is the one winding's own (the other's resistance taken as zero or infinite), L'  = L_l + L_a ‖
+// L_slow and L'' = L_l + L_a ‖ L_slow ‖ L_fast.
+AxisCircuit axis_classical(double X, double Xp, double Xpp, double Xl, double t0p, double t0pp) {
+  const double a = X - Xl;
+  const double L_slow = 1 / (1 / (Xp - Xl) - 1 / a);               // from L' - L_l = a ‖ L_slow
+  const double L_fast = 1 / (1 / (Xpp - Xl) - 1 / a - 1 / L_slow);  // from L'' - L_l = a ‖ L_slow ‖ L_fast
+  const double R_slow = (a + L_slow) / t0p;                          // T'_0 = T1 = (L_a + L_slow)/R_slow
+  const double R_fast = (L_fast + a * L_slow / (a + L_slow)) / t0pp; // T''_0 = T3
+  return {a, L_slow, R_slow, L_fast, R_fast};
+}
+
 // Roots of 1 + s c1 + s² c2 = (1 + s T_a)(1 + s T_b), T_a ≥ T_b.
 std::pair<double, double> factor(double c1, double c2) {
   const double r = std::sqrt(c1 * c1 - 4 * c2);
@@ -74,6 +86,10 @@ void validate(const SyncMachineParams& p) {
   require(p.Tq0_p_s > p.Tq0_pp_s,
           fmt::format("need Tq0_p_s > Tq0_pp_s, got {} <= {}", p.Tq0_p_s, p.Tq0_pp_s));
   require(p.Asat >= 0 && p.Bsat >= 0 && p.psiT1_pu > 0, "Asat, Bsat must be >= 0 and psiT1_pu > 0");
+  require(p.mechanical_input == "power" || p.mechanical_input == "torque",
+          fmt::format("mechanical_input '{}' must be power or torque", p.mechanical_input));
+  require(p.parameter_conversion == "exact" || p.parameter_conversion == "classical",
+          fmt::format("parameter_conversion '{}' must be exact or classical", p.parameter_conversion));
 }
 
 FundamentalParams to_fundamental(const SyncMachineParams& p, double f_hz) {
@@ -84,8 +100,11 @@ FundamentalParams to_fundamental(const SyncMachineParams& p, double f_hz) {
   f.L_l = p.Xl_pu;
   f.R_a = p.Ra_pu;
   const double wb = f.omega_base;
-  const auto d = axis_from_standard("d", p.Xd_pu, p.Xd_p_pu, p.Xd_pp_pu, p.Xl_pu, wb * p.Td0_p_s, wb * p.Td0_pp_s);
-  const auto q = axis_from_standard("q", p.Xq_pu, p.Xq_p_pu, p.Xq_pp_pu, p.Xl_pu, wb * p.Tq0_p_s, wb * p.Tq0_pp_s);
+  const bool classical = p.parameter_conversion == "classical";
+  const auto d = classical ? axis_classical(p.Xd_pu, p.Xd_p_pu, p.Xd_pp_pu, p.Xl_pu, wb * p.Td0_p_s, wb * p.Td0_pp_s)
+                           : axis_from_standard("d", p.Xd_pu, p.Xd_p_pu, p.Xd_pp_pu, p.Xl_pu, wb * p.Td0_p_s, wb * p.Td0_pp_s);
+  const auto q = classical ? axis_classical(p.Xq_pu, p.Xq_p_pu, p.Xq_pp_pu, p.Xl_pu, wb * p.Tq0_p_s, wb * p.Tq0_pp_s)
+                           : axis_from_standard("q", p.Xq_pu, p.Xq_p_pu, p.Xq_pp_pu, p.Xl_pu, wb * p.Tq0_p_s, wb * p.Tq0_pp_s);
   f.L_adu = d.L_a;
   f.L_fd = d.L_slow;
   f.R_fd = d.R_slow;

@@ -10,7 +10,7 @@
 //          = L_d (1 + s(T4+T5) + s² T4 T6) / (1 + s(T1+T2) + s² T1 T3)            (Kundur eq. 4.10)
 //          = L_d (1 + sT'_d)(1 + sT''_d) / ((1 + sT'_d0)(1 + sT''_d0))              (Kundur eq. 4.13)
 //   L'_d = L_d T'_d / T'_d0,   L''_d = L_d T'_d T''_d / (T'_d0 T''_d0)            (Kundur eqs. 4.14-4.15)
-// We use the EXACT conversion: T'_d0, T''_d0 are the exact poles of L_d(s) and T'_d, T''_d its
+// By default we use the EXACT conversion (parameter_conversion: exact): T'_d0, T''_d0 are the exact poles of L_d(s) and T'_d, T''_d its
 // exact zeros, not the classical approximations T'_d0 ≈ T1, T''_d0 ≈ T3, L'_d ≈ L_l + L_ad L_fd /
 // (L_ad + L_fd) of Kundur eqs. 4.16-4.23. With both poles and zeros known, the rotor-branch
 // admittance 1/(L_d(s) - L_l) - 1/L_ad is a sum of two first-order terms whose residues and
@@ -43,6 +43,17 @@ struct SyncMachineParams {
   // usual assumption when no q-axis curve exists); salient pole: the q-axis path is mostly air,
   // K_sq = 1.
   bool saturate_q = true;
+  // Mechanical input (the gen.<id>.pm port): "power" — P_m held, T_m = P_m / ω (the usual
+  // time-domain choice, e.g. PSS/E GENROU and IEEE Std 1110-2002 §5 with P_m from the turbine);
+  // "torque" — T_m held, the port value is the torque (Kundur 1994 §12.5, the linearised model
+  // of Example 12.6 with constant mechanical torque, ΔT_m = 0). At ω = 1 both are the same value,
+  // so the operating point does not change; P_m/ω adds a damping of about P_m per unit.
+  std::string mechanical_input = "power";
+  // Standard -> fundamental conversion: "exact" (poles and zeros of the operational inductances,
+  // Kundur §4.2 eqs. 4.10-4.15, IEEE Std 1110-2002 §7) or "classical" (Kundur's approximations
+  // eqs. 4.16-4.23, T'd0 = T1, T''d0 = T3, ..., which the book uses to obtain the fundamental
+  // parameters of its examples, e.g. Example 4.1 and the two-area Examples 12.6/12.8).
+  std::string parameter_conversion = "exact";
 
   template <class V>
   void fields(V& v) {
@@ -66,6 +77,14 @@ struct SyncMachineParams {
     v.num("Bsat", Bsat, {.def = 0.0, .min = 0, .doc = "saturation exponent"});
     v.num("psiT1_pu", psiT1_pu, {.def = 0.8, .min = 0, .min_open = true, .doc = "air-gap flux where saturation starts"});
     v.flag("saturate_q", saturate_q, {.def = true, .doc = "round rotor: Laq saturates like Lad; false = salient pole (Ksq = 1)"});
+    v.text("mechanical_input", mechanical_input,
+           {.def = std::string("power"), .choices = {"power", "torque"},
+            .doc = "pm port held as power (T_m = P_m/omega; PSS/E GENROU, IEEE Std 1110) or as torque "
+                   "(T_m constant; Kundur 1994 Sec. 12.5, Examples 12.6/12.8)"});
+    v.text("parameter_conversion", parameter_conversion,
+           {.def = std::string("exact"), .choices = {"exact", "classical"},
+            .doc = "standard -> fundamental parameters: exact (Kundur eqs. 4.10-4.15, IEEE Std 1110) or "
+                   "classical approximations (Kundur eqs. 4.16-4.23, used by the book's examples)"});
   }
 };
 
@@ -89,7 +108,8 @@ struct FundamentalParams {
   double omega_base = 0;                                       // rad/s
 };
 
-// Exact standard -> fundamental (see the header comment). Validates first.
+// Standard -> fundamental, exact (see the header comment) or with Kundur's classical
+// approximations (params.parameter_conversion). Validates first.
 FundamentalParams to_fundamental(const SyncMachineParams& p, double f_hz);
 
 // Standard parameters recomputed from fundamental ones with Kundur's T1..T6 (eqs. 4.10-4.12),

@@ -163,3 +163,18 @@ TEST(Disturbances, RejectionDropsTheLoadConnectedAtThatInstant) {
   EXPECT_EQ(r.at(1.0, "load.LD7.p_mw"), 0.0);
   EXPECT_EQ(r.at(2.0, "load.LD7.p_mw"), 0.0);
 }
+
+TEST(Disturbances, EventsOfDifferentComponentsAFewUlpsApartFireAtOneInstant) {
+  // The fault is cleared at 0.7 + 0.1 = 0.7999999999999999 s and L8_9 opens at 0.8 s: one
+  // instant for the engine, so both act together and no sliver of a step is left between them
+  // (today: IDA_ILL_INPUT, the stop time too close to the current time).
+  ASSERT_NE(0.7 + 0.1, 0.8);
+  auto r = run_with("{id: F, type: bus_fault, bus: \"8\", t_s: 0.7, duration_s: 0.1}, "
+                    "{id: T, type: branch_trip, branch: L8_9, t_s: 0.8}",
+                    {"bus.8.v_pu", "line.L8_9.p_mw"});
+  ASSERT_TRUE(r.result.ok) << r.result.message;
+  EXPECT_LT(r.at(0.8, "bus.8.v_pu", false), 1e-3);  // still faulted just before
+  EXPECT_GT(r.at(0.8, "bus.8.v_pu"), 0.5);          // cleared ...
+  EXPECT_EQ(r.at(0.8, "line.L8_9.p_mw"), 0.0);      // ... and the line open, at the same row
+  EXPECT_EQ(r.result.stats.time_events, 2);         // fault on; clearing + trip together
+}

@@ -541,3 +541,27 @@ TEST(Engine, TimedEventsOfDifferentComponentsWithinTheToleranceFireAtOneInstant)
   EXPECT_NEAR(tr.y.back()[1], 0.2, 1e-9);
   for (size_t k = 1; k < tr.t.size(); ++k) EXPECT_GE(tr.t[k] - tr.t[k - 1], 0.0);
 }
+
+TEST(Engine, SmallMaxStepOverALongOutputIntervalRuns) {
+  // 1 ms steps over 1 s output intervals: 1000 internal steps per output, twice IDA's default 500.
+  System sys;
+  sys.emplace<StepAt>("a", 0.25);
+  Trace tr;
+  auto res = simulate(sys, 3.0, tr, {.rtol = 1e-8, .atol = 1e-10, .max_step = 1e-3, .record_dt = 1.0});
+  ASSERT_TRUE(res.ok) << res.message;
+  EXPECT_GE(res.stats.steps, 3000);
+  EXPECT_NEAR(tr.y.back()[0], 2.75, 1e-9);
+}
+
+TEST(Engine, TooManyStepsIsReportedWithTheSettingAndHowToRaiseIt) {
+  System sys;
+  sys.emplace<StepAt>("a", 0.25);
+  Trace tr;
+  auto res = simulate(sys, 3.0, tr,
+                      {.rtol = 1e-8, .atol = 1e-10, .max_step = 1e-3, .record_dt = 1.0, .max_num_steps = 200});
+  ASSERT_FALSE(res.ok);
+  EXPECT_LT(res.t_reached, 0.25);  // 200 steps of 1 ms from t = 0
+  EXPECT_NE(res.message.find("at t = 0.2"), std::string::npos) << res.message;
+  EXPECT_NE(res.message.find("200 internal steps"), std::string::npos) << res.message;
+  EXPECT_NE(res.message.find("max_num_steps"), std::string::npos) << res.message;
+}

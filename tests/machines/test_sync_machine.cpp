@@ -513,3 +513,50 @@ TEST(SyncMachine, SmallDisturbanceFrequencyMatchesClassicalEstimate) {
   std::printf("  without saturation %.4f Hz; and with X'q = X'd, T'q0 long %.4f Hz\n", f_nosat, f_iso);
   EXPECT_LT(std::fabs(f_iso - f_cl), std::fabs(f_meas - f_cl));
 }
+
+// ---------------------------------------------------------------- book options (issue 8)
+
+TEST(SyncMachineParams, ClassicalConversionIsKundursApproximations) {
+  // Kundur §4.2, eqs. 4.16-4.23: T'd0 = T1, T''d0 = T3, L'd = L_l + L_ad L_fd / (L_ad + L_fd),
+  // L''d = L_l + 1/(1/L_ad + 1/L_fd + 1/L_1d); the q axis likewise.
+  SyncMachineParams p = kundur(false);
+  p.parameter_conversion = "classical";
+  const FundamentalParams f = to_fundamental(p, kF);
+  const double wb = kWs;
+  EXPECT_NEAR(f.L_adu, 1.6, 1e-12);
+  EXPECT_NEAR(f.L_fd, 1.6 * 0.1 / 1.5, 1e-12);  // 0.1067 (exact: 0.1123)
+  auto par = [](double a, double b) { return a * b / (a + b); };
+  EXPECT_NEAR(f.L_l + par(f.L_adu, f.L_fd), p.Xd_p_pu, 1e-12);
+  EXPECT_NEAR(f.L_l + 1 / (1 / f.L_adu + 1 / f.L_fd + 1 / f.L_1d), p.Xd_pp_pu, 1e-12);
+  EXPECT_NEAR((f.L_adu + f.L_fd) / f.R_fd / wb, p.Td0_p_s, 1e-12);
+  EXPECT_NEAR((f.L_1d + par(f.L_adu, f.L_fd)) / f.R_1d / wb, p.Td0_pp_s, 1e-12);
+  EXPECT_NEAR(f.L_l + par(f.L_aqu, f.L_1q), p.Xq_p_pu, 1e-12);
+  EXPECT_NEAR(f.L_l + 1 / (1 / f.L_aqu + 1 / f.L_1q + 1 / f.L_2q), p.Xq_pp_pu, 1e-12);
+  EXPECT_NEAR((f.L_aqu + f.L_1q) / f.R_1q / wb, p.Tq0_p_s, 1e-12);
+  EXPECT_NEAR((f.L_2q + par(f.L_aqu, f.L_1q)) / f.R_2q / wb, p.Tq0_pp_s, 1e-12);
+  // The exact conversion of the same data differs, as the issue states (L_fd 0.1123).
+  p.parameter_conversion = "exact";
+  EXPECT_NEAR(to_fundamental(p, kF).L_fd, 0.1123, 5e-5);
+}
+
+TEST(SyncMachine, TorqueInputHoldsTheMechanicalTorqueNotThePower) {
+  // Swing equation row at ω = 1.02: with mechanical input "power" T_m = P_m/ω, with "torque"
+  // T_m = the port value itself (Kundur §12.5's small-signal model keeps T_m constant).
+  auto omega_row = [](const char* input) {
+    SyncMachineParams p = kundur(false);
+    p.mechanical_input = input;
+    Smib s(p, 0.8, 1.0, 0.3);
+    std::vector<double> y, yp, F;
+    s.sys.initialise(y, yp);
+    const int w = s.gen->var_index(SyncMachine::omega);
+    const double pm = y[s.gen->var_index(SyncMachine::pm)];
+    y[w] = 1.02;
+    F.assign(y.size(), 0.0);
+    s.sys.residual(0, y.data(), yp.data(), F.data());
+    return std::pair{F[w], pm};
+  };
+  const auto [f_power, pm] = omega_row("power");
+  const auto [f_torque, pm_t] = omega_row("torque");
+  EXPECT_NEAR(pm, pm_t, 1e-12);  // same operating point: at ω = 1 torque and power coincide
+  EXPECT_NEAR(f_torque - f_power, pm / 1.02 - pm, 1e-12);  // F = 2H ω' - (T_m - T_e - D Δω)
+}
