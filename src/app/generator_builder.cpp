@@ -50,6 +50,15 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
     setup.s_system_mva = net.s_base_mva;
     setup.f_hz = net.f_hz;
     setup.bus_v_kv = net.buses[b].v_base_kv;
+    // A machine connects at its own voltage level: a factor of 2 between its rated kV and its
+    // bus's nominal kV is a missing step-up transformer or a bus left at the wrong level, and
+    // would silently run the machine at that many per unit of its own base.
+    const double kv_ratio = g.machine->V_kv / setup.bus_v_kv;
+    if (setup.bus_v_kv > 0 && !(kv_ratio >= 0.5 && kv_ratio <= 2.0))
+      bad(g, "machine.V_kv",
+          fmt::format("the machine is rated {} kV but its bus '{}' is at {} kV (ratio {:.3g}, allowed 0.5 to "
+                      "2): give the bus its real level or connect the machine through a transformer",
+                      g.machine->V_kv, g.bus, setup.bus_v_kv, kv_ratio));
     setup.formulation = machines::Formulation::Phasor;
     setup.v_terminal = pf.v[b];
     setup.s_terminal = {pg.p_mw / net.s_base_mva, pg.q_mvar / net.s_base_mva};
@@ -59,6 +68,7 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
     if (g.exciter_st1a) {
       machines::ST1APorts ports;
       if (auto it = vs_inputs.find(g.id); it != vs_inputs.end()) ports.vs = it->second;
+      if (setup.bus_v_kv > 0) ports.vt_scale = setup.bus_v_kv / g.machine->V_kv;
       auto* ex = static_cast<machines::ExciterST1A*>(&sys.add(checked(g, "exciter_st1a", [&] {
         return std::make_unique<machines::ExciterST1A>(g.id, g.bus, *g.exciter_st1a, ports);
       })));

@@ -156,7 +156,8 @@ Model build_model(const io::CaseSpec& spec) {
   for (const auto& sh : m.net.shunts) sys.emplace<grid::PhasorShunt>(sh.id, m.net.buses[sh.bus].id, sh.y);
   for (const auto& ld : m.net.loads)
     reg.loads[ld.id] = &sys.emplace<grid::PhasorLoad>(ld.id, m.net.buses[ld.bus].id, ld.s, std::abs(m.pf.v[ld.bus]),
-                                                       ld.p_model, ld.q_model, ld.v_threshold_pu, S);
+                                                       ld.p_model, ld.q_model, ld.v_threshold_pu, S,
+                                                       ld.v_hysteresis_pu);
   GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, controller_actuators(spec));
   add_meters(spec, sys, reg);
   add_controllers(spec, sys);

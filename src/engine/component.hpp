@@ -93,9 +93,11 @@ class Component {
   // the jump pushed back inside its band). Returns true if a mode changed.
   virtual bool settle_modes(double /*t*/, const double* /*y*/, const double* /*yp*/) { return false; }
   // Staged recovery when no consistent point can be found after an event: switch to the mode
-  // most likely to have an algebraic solution (a load to constant impedance). Returns true if a
-  // mode changed; settle_modes() later returns the component to its normal mode where it can.
-  virtual bool relax_for_consistency() { return false; }
+  // most likely to have an algebraic solution (a load to constant impedance at its pre-event
+  // voltage), given the state just before the event. Returns true if a mode changed (a component
+  // that needs no relaxing returns false); settle_modes() later returns the component to its
+  // normal mode where it can.
+  virtual bool relax_for_consistency(double /*t*/, const double* /*y*/, const double* /*yp*/) { return false; }
   // Timed events (fault on/off, breaker command, controller sample): next instant strictly after t.
   virtual double next_event_time(double /*t*/) const { return kNever; }
   // Called with an instant this component returned from next_event_time, exactly that value, and

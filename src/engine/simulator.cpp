@@ -151,6 +151,35 @@ struct Simulator::Impl {
     return {};
   }
 
+  // Equations that lost every term (all Jacobian entries of the row zero), e.g. the current
+  // balance of a bus that a trip left with no device: KLU would only say "singular". Returns the
+  // report naming them, or an empty string. Once per restart; never in the hot loop.
+  std::vector<double> jac_vals;
+  std::string empty_equations(double t) {
+    jac_vals.assign(sys.nnz(), 0.0);
+    sys.jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 1.0, 1.0, jac_vals.data());
+    std::vector<char> nonzero(sys.size(), 0);
+    for (int k = 0; k < sys.nnz(); ++k)
+      if (jac_vals[k] != 0.0) nonzero[sys.row_idx()[k]] = 1;
+    std::string owners, vars;
+    std::vector<int> seen;
+    for (int i = 0; i < sys.size(); ++i) {
+      if (nonzero[i]) continue;
+      const auto& v = sys.variables()[i];
+      vars += (vars.empty() ? "" : ", ") + v.name;
+      if (std::find(seen.begin(), seen.end(), v.owner) == seen.end()) {
+        seen.push_back(v.owner);
+        owners += (owners.empty() ? "" : ", ") +
+                  (v.owner >= 0 ? sys.components()[v.owner]->name() : std::string("?"));
+      }
+    }
+    if (vars.empty()) return {};
+    return fmt::format("after the event at t = {:.6f} s nothing is connected to {} any more: it is "
+                       "isolated (its equations {} have no terms left), and an isolated node has no "
+                       "solution. Keep a device on it or trip it together with its last connection.",
+                       t, owners, vars);
+  }
+
   std::string residual_summary(double t) const {
     auto rep = sys.residual_report(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 5);
     return rep.str(5);
@@ -233,6 +262,12 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
     m.store(y_event, yp_event);
     double t_next = std::min({t_end, m.sys.next_event_time(te), t0 + (k_rec)*dt});
     if (t_next <= te) t_next = te + 1e-3;
+    if (std::string iso = m.empty_equations(te); !iso.empty()) {
+      res.ok = false;
+      res.t_reached = te;
+      res.message = iso;
+      return false;
+    }
     for (int pass = 0; pass < m.opt.max_mode_iterations; ++pass) {
       m.init_ida(te);
       std::string err = m.calc_ic(te, t_next);
@@ -241,7 +276,7 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       if (!err.empty() && !relaxed) {
         relaxed = true;
         m.load(y_event, yp_event);
-        if (m.sys.relax_for_consistency()) {
+        if (m.sys.relax_for_consistency(te, y_event.data(), yp_event.data())) {
           m.init_ida(te);
           err = m.calc_ic(te, t_next);
         }

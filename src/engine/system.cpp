@@ -160,9 +160,9 @@ bool System::settle_modes(double t, const double* y, const double* yp) {
   return changed;
 }
 
-bool System::relax_for_consistency() {
+bool System::relax_for_consistency(double t, const double* y, const double* yp) {
   bool changed = false;
-  for (auto& c : comps_) changed = c->relax_for_consistency() || changed;
+  for (auto& c : comps_) changed = c->relax_for_consistency(t, y, yp) || changed;
   return changed;
 }
 

@@ -58,7 +58,7 @@ class System {
   // Dispatches root i of the concatenation to its component; returns true if equations changed.
   bool on_root(int i, int direction, double t, double* y, double* yp);
   bool settle_modes(double t, const double* y, const double* yp);
-  bool relax_for_consistency();
+  bool relax_for_consistency(double t, const double* y, const double* yp);
   double next_event_time(double t) const;
   bool on_time_event(double t, double* y, double* yp);
 

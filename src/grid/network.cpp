@@ -90,11 +90,13 @@ Network build_network(const io::CaseSpec& spec) {
   Network net;
   net.s_base_mva = spec.base.s_mva;
   net.f_hz = spec.base.f_hz;
+  // Errors about the case as a whole point at its file, as field errors do.
+  const io::SourceLoc whole{spec.source_file, 0, 0, ""};
   if (!(net.s_base_mva > 0) || !finite(net.s_base_mva))
-    throw NetworkError(fmt::format("base.s_mva must be positive, got {}", net.s_base_mva));
+    fail(whole, fmt::format("base.s_mva must be positive, got {}", net.s_base_mva));
   const double s_base = net.s_base_mva;
 
-  if (spec.buses.empty()) throw NetworkError("the network has no buses");
+  if (spec.buses.empty()) fail(whole, "the network has no buses");
   for (const auto& b : spec.buses) {
     if (!net.bus_index.emplace(b.id, static_cast<int>(net.buses.size())).second)
       fail(b.where, fmt::format("duplicate bus id '{}'", b.id));
@@ -155,7 +157,7 @@ Network build_network(const io::CaseSpec& spec) {
   }
   for (const auto& l : spec.loads) {
     net.loads.push_back({l.id, bus_of(l.bus, l.where), cplx{l.p_mw, l.q_mvar} / s_base, l.p_model,
-                         l.q_model, l.v_threshold_pu});
+                         l.q_model, l.v_threshold_pu, l.v_hysteresis_pu});
   }
   int slacks = 0;
   for (const auto& g : spec.generators) {
@@ -170,8 +172,7 @@ Network build_network(const io::CaseSpec& spec) {
                               g.q_max_mvar / s_base});
   }
   if (slacks != 1)
-    throw NetworkError(
-        fmt::format("exactly one generator must have slack: true (found {})", slacks));
+    fail(whole, fmt::format("exactly one generator must have slack: true (found {})", slacks));
   // Generators sharing a bus must agree on its voltage set-point: the bus has one voltage.
   for (std::size_t a = 0; a < net.generators.size(); ++a)
     for (std::size_t b = a + 1; b < net.generators.size(); ++b) {

@@ -71,6 +71,7 @@ struct Load {
   cplx s{};  // p + jq, pu, consumed (inductive q > 0)
   io::ZipSpec p_model, q_model;
   double v_threshold_pu = 0.7;
+  double v_hysteresis_pu = 0.02;
 };
 
 struct Generator {

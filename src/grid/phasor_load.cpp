@@ -8,9 +8,9 @@ namespace tcsim::grid {
 
 PhasorLoad::PhasorLoad(std::string id, std::string bus, std::complex<double> s0_pu, double v0_pu,
                        const io::ZipSpec& p_model, const io::ZipSpec& q_model, double v_threshold_pu,
-                       double s_base_mva)
+                       double s_base_mva, double v_hysteresis_pu)
     : Block(std::move(id)), bus_(std::move(bus)), p0_(s0_pu.real()), q0_(s0_pu.imag()), v0_(v0_pu),
-      pm_(p_model), qm_(q_model), vth_(v_threshold_pu), s_base_(s_base_mva) {
+      pm_(p_model), qm_(q_model), vth_(v_threshold_pu), s_base_(s_base_mva), vhys_(v_hysteresis_pu) {
   // Fractions are normalised so that P(V0) = P0 whatever the user's z + i + p sums to.
   for (io::ZipSpec* m : {&pm_, &qm_}) {
     const double sum = m->z + m->i + m->p;
@@ -31,7 +31,12 @@ void PhasorLoad::connect(const engine::Layout& l) {
 }
 
 void PhasorLoad::initialise(double* y, double*) {
-  low_voltage_ = std::hypot(y[var_[0]], y[var_[1]]) < vth_;
+  mode_ = std::hypot(y[var_[0]], y[var_[1]]) < vth_ ? Mode::Low : Mode::Normal;
+}
+
+PhasorLoad::Mode PhasorLoad::mode_for(double v, Mode from) const {
+  if (from == Mode::Low) return v > vth_ + vhys_ ? Mode::Normal : Mode::Low;
+  return v < vth_ ? Mode::Low : Mode::Normal;  // Normal, and Relaxed (which came from Normal)
 }
 
 double PhasorLoad::next_event_time(double t) const { return steps_.next_after(t); }
@@ -44,27 +49,41 @@ bool PhasorLoad::on_time_event(double t, double*, double*) {
 }
 
 void PhasorLoad::roots(double, const double* y, const double*, double* g) const {
-  g[0] = std::hypot(y[var_[0]], y[var_[1]]) - vth_;
+  g[0] = std::hypot(y[var_[0]], y[var_[1]]) - (mode_ == Mode::Low ? vth_ + vhys_ : vth_);
+}
+
+int PhasorLoad::root_direction(int) const {
+  switch (mode_) {
+    case Mode::Normal: return -1;  // falling through Vth
+    case Mode::Low: return 1;      // rising through Vth + hysteresis
+    default: return 0;
+  }
 }
 
 bool PhasorLoad::on_root(int, int direction, double, double*, double*) {
-  const bool low = direction < 0;
-  const bool changed = low != low_voltage_;
-  low_voltage_ = low;
-  return changed;
+  const Mode before = mode_;
+  if (mode_ == Mode::Normal && direction < 0) mode_ = Mode::Low;
+  else if (mode_ == Mode::Low && direction > 0) mode_ = Mode::Normal;
+  return mode_ != before;
 }
 
 bool PhasorLoad::settle_modes(double, const double* y, const double*) {
-  const bool low = std::hypot(y[var_[0]], y[var_[1]]) < vth_;
-  const bool changed = low != low_voltage_;
-  low_voltage_ = low;
-  return changed;
+  const Mode before = mode_;
+  mode_ = mode_for(std::hypot(y[var_[0]], y[var_[1]]), mode_);
+  return mode_ != before;
 }
 
-bool PhasorLoad::relax_for_consistency() {
-  const bool changed = !low_voltage_;
-  low_voltage_ = true;
-  return changed;
+bool PhasorLoad::relax_for_consistency(double, const double* y, const double*) {
+  // Constant impedance already: nothing to relax.
+  if (mode_ == Mode::Low || (pm_.i == 0 && pm_.p == 0 && qm_.i == 0 && qm_.p == 0)) return false;
+  const double v = std::hypot(y[var_[0]], y[var_[1]]);
+  if (v < vth_) {  // cannot happen from Normal at a consistent pre-event point; be safe
+    mode_ = Mode::Low;
+    return true;
+  }
+  v_relax_ = v;
+  mode_ = Mode::Relaxed;
+  return true;
 }
 
 void PhasorLoad::signal_names(std::vector<std::string>& names) const {

@@ -4,7 +4,15 @@
 // with V0 the power-flow voltage. Below v_threshold the current and power parts turn into
 // constant impedance (their value at the threshold times (V/Vth)^2): a constant-power load cannot
 // draw finite current at zero voltage, and the switch keeps a close-in fault solvable. The switch
-// is a mode changed by a root event on |V| - Vth, not a min() in the residual.
+// is a mode changed by root events, not a min() in the residual, with hysteresis: the load goes
+// low when |V| falls through Vth and back when it rises through Vth + v_hysteresis, so a voltage
+// sitting at the threshold does not chatter.
+// Staged recovery (relax_for_consistency, after an event with no consistent point): a load with a
+// current or power part becomes a constant impedance drawing, at its pre-event voltage V_e, what
+// it drew there: P = P(V_e) (V/V_e)^2 (likewise Q). Constant-impedance loads and loads already in
+// low-voltage mode need no relaxing and are left alone. The relaxed mode only lasts for one
+// consistent initialisation: settle_modes() then puts the load in its normal or low-voltage mode
+// by its new voltage.
 // Load steps and rejection scale P0 and Q0 at commanded instants.
 #pragma once
 
@@ -21,7 +29,9 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
  public:
   PhasorLoad(std::string id, std::string bus, std::complex<double> s0_pu, double v0_pu,
              const io::ZipSpec& p_model, const io::ZipSpec& q_model, double v_threshold_pu,
-             double s_base_mva);
+             double s_base_mva, double v_hysteresis_pu = kDefaultHysteresisPu);
+  // Band above v_threshold the voltage must rise through to leave low-voltage mode.
+  static constexpr double kDefaultHysteresisPu = 0.02;
   std::string kind() const override { return "load"; }
   void declare(engine::Layout&) override {}
   void connect(const engine::Layout& l) override;
@@ -38,7 +48,10 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
   bool settle_modes(double t, const double* y, const double* yp) override;
-  bool relax_for_consistency() override;
+  int root_direction(int i) const override;
+  bool relax_for_consistency(double t, const double* y, const double* yp) override;
+  enum class Mode { Normal, Low, Relaxed };
+  Mode mode() const { return mode_; }
 
   template <class S>
   void eval(double, const S* x, const S*, S* f) const {
@@ -63,15 +76,21 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
   // impedance from the threshold down.
   template <class S>
   S zip(const io::ZipSpec& m, const S& v, const S& v2) const {
-    if (low_voltage_) return m.z * v2 / (v0_ * v0_) + (m.i * vth_ / v0_ + m.p) * v2 / (vth_ * vth_);
+    if (mode_ == Mode::Low) return m.z * v2 / (v0_ * v0_) + (m.i * vth_ / v0_ + m.p) * v2 / (vth_ * vth_);
+    if (mode_ == Mode::Relaxed) return zip_normal(m, v_relax_) * v2 / (v_relax_ * v_relax_);
     return m.z * v2 / (v0_ * v0_) + m.i * v / v0_ + m.p;
   }
+  double zip_normal(const io::ZipSpec& m, double v) const { return m.z * v * v / (v0_ * v0_) + m.i * v / v0_ + m.p; }
+  // The mode the voltage v asks for from mode `from` (hysteresis between Normal and Low).
+  Mode mode_for(double v, Mode from) const;
   std::string bus_;
   double p0_, q0_, v0_;
   io::ZipSpec pm_, qm_;
   double vth_;
   double s_base_;
-  bool low_voltage_ = false;
+  double vhys_;
+  Mode mode_ = Mode::Normal;
+  double v_relax_ = 1.0;  // pre-event voltage of the relaxed mode
   struct Change {
     double keep;               // P0, Q0 scale by this first ...
     std::complex<double> ds;   // ... then change by this (pu)

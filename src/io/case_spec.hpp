@@ -125,6 +125,7 @@ struct LoadSpec {
   double p_mw = 0, q_mvar = 0;
   ZipSpec p_model, q_model;
   double v_threshold_pu = 0.7;  // constant-power/current parts become constant-Z below this
+  double v_hysteresis_pu = 0.02;  // ... and return above v_threshold_pu + this
   SourceLoc where;
   template <class V> void fields(V& v) {
     v.loc(where);
@@ -135,6 +136,7 @@ struct LoadSpec {
     v.sub("p_model", p_model, {.doc = "ZIP fractions of P (default constant power)"});
     v.sub("q_model", q_model, {.doc = "ZIP fractions of Q (default constant power)"});
     v.num("v_threshold_pu", v_threshold_pu, {.def = 0.7, .min = 0, .max = 1, .min_open = true, .doc = "below this, non-Z parts become constant Z"});
+    v.num("v_hysteresis_pu", v_hysteresis_pu, {.def = 0.02, .min = 0, .max = 0.3, .doc = "low-voltage mode ends when |V| rises above v_threshold_pu + this (no chattering at the threshold)"});
   }
 };
 

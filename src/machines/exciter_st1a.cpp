@@ -61,7 +61,7 @@ void ExciterST1A::initialise(double* y, double* yp) {
   efd_ = {};
   va_nw_ = {};
   const double efd0 = y[var_[EFD]];
-  const double vt = std::hypot(y[var_[VR]], y[var_[VIB]]);
+  const double vt = ports_.vt_scale * std::hypot(y[var_[VR]], y[var_[VIB]]);
   const double ifd = ports_.ifd.empty() ? 0.0 : y[var_[IFD]];
   const double vs = ports_.vs.empty() ? 0.0 : y[var_[VS]];
   auto fail = [&](const std::string& m) {

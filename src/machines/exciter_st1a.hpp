@@ -23,7 +23,7 @@
 // field current Ifd (non-reciprocal per unit, XadIfd) is an optional port; KC and KLR need it and
 // are rejected without one.
 //
-// Ports: reads bus.<b>.vr, bus.<b>.vi (|V| formed in the residual), optionally a Vs variable and an
+// Ports: reads bus.<b>.vr, bus.<b>.vi (|V| formed in the residual, on the machine's base), optionally a Vs variable and an
 // Ifd variable; owns gen.<id>.efd (the machine reads it). Initialises after the machine
 // (init_rank 2): reads Efd0 (and Ifd0) from y, back-solves states and Vref.
 #pragma once
@@ -43,6 +43,9 @@ namespace tcsim::machines {
 struct ST1APorts {
   std::string vs;   // supplementary signal added at the error summing point (PSS output)
   std::string ifd;  // field current XadIfd, machine per unit
+  // Bus per unit -> machine per unit of the terminal voltage (bus kV / machine kV): the
+  // transducer measures V_t on the machine's base, on which Vref and the ceilings are defined.
+  double vt_scale = 1.0;
 };
 
 class ExciterST1A : public engine::Block<ExciterST1A, 10, 6> {
@@ -107,7 +110,7 @@ template <class S>
 ExciterST1A::Sig<S> ExciterST1A::sig(const S* x) const {
   using std::sqrt;
   Sig<S> s;
-  s.vt = sqrt(x[VR] * x[VR] + x[VIB] * x[VIB]);
+  s.vt = ports_.vt_scale * sqrt(x[VR] * x[VR] + x[VIB] * x[VIB]);
   s.vf = p_.KF != 0 ? S(p_.KF * (x[EFD] - x[XF]) / p_.TF) : S(0.0);
   const S vs = ports_.vs.empty() ? S(0.0) : x[VS];
   s.u = vref_ - x[VC] - s.vf + vs;

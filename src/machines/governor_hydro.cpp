@@ -52,9 +52,17 @@ void GovernorHydro::initialise(double* y, double* yp) {
   const double pm0 = y[var_[PM]];
   const double dw = y[var_[OMEGA]] - 1.0;
   const double h0 = p_.Hdam, sh = std::sqrt(h0);
-  // pm0 = At h0 (q0 - qNL) - Dturb dw q0/sqrt(h0), linear in q0.
-  const double q0 = (pm0 + p_.At * h0 * p_.qNL) / (p_.At * h0 - p_.Dturb * dw / sh);
-  const double g0 = q0 / sh;
+  // pm0 = At h0 (q0 - qNL) - Dturb dw g0 with h0 = (q0/g_h(g0))^2 = Hdam: g_h(g0) = q0/sqrt(h0).
+  // Fixed point in q0 (the Dturb dw term is a contraction by Dturb |dw| / (At h0 sqrt(h0)) << 1;
+  // one pass is exact at dw = 0).
+  double q0 = (pm0 + p_.At * h0 * p_.qNL) / (p_.At * h0);
+  double g0 = gate_for_hydraulic(q0 / sh);
+  for (int k = 0; k < 20 && dw != 0.0; ++k) {
+    const double q1 = (pm0 + p_.At * h0 * p_.qNL + p_.Dturb * dw * g0) / (p_.At * h0);
+    g0 = gate_for_hydraulic(q1 / sh);
+    if (q1 == q0) break;
+    q0 = q1;
+  }
   if (!(g0 <= p_.Gmax && g0 >= p_.Gmin))
     throw std::runtime_error(fmt::format("{}: cannot initialise: pm0 = {:.6g} needs gate {:.6g}, outside "
                                          "[Gmin, Gmax] = [{:.6g}, {:.6g}]",
@@ -111,7 +119,8 @@ void GovernorHydro::signals(double, const double* y, const double*, double* out)
   out[1] = Pref_;
   out[2] = g;
   out[3] = q;
-  out[4] = (q / g) * (q / g);
+  const double gh = hydraulic_gate(g);
+  out[4] = (q / gh) * (q / gh);
 }
 
 }  // namespace tcsim::machines

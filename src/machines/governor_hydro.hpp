@@ -12,8 +12,11 @@
 //
 // Linearised about q0 = g0 (Hdam = 1, qNL = 0, At = 1, Dturb = 0) the turbine is the classical
 // dPm/dg = (1 - s Tw g0)/(1 + s Tw g0/2): an initial dip of twice the gate change (non-minimum
-// phase), then +1 in steady state. The flow divides by the gate: keep Gmin > 0 if the gate may
-// close fully. Per unit on the machine base (turbine base = machine base).
+// phase), then +1 in steady state. The flow divides by the gate, so the hydraulics see a gate
+// that never quite closes: g_h = (g + sqrt(g^2 + 4 eps^2))/2 with eps = 1e-4 pu, a leakage area
+// (g_h = eps at g = 0; g_h - g = eps^2/g, 2e-8 at g = 0.5, far below any data). With Gmin = 0
+// (the CIM default) the gate can then shut without a division by zero; the flow through a shut
+// gate falls to eps sqrt(Hdam). Per unit on the machine base (turbine base = machine base).
 //
 // Ports: reads gen.<id>.omega, owns gen.<id>.pm. Initialises after the machine (init_rank 2):
 // h0 = Hdam, q0 from pm0, g0 = c0 = xi0 = q0/sqrt(Hdam), e0 = 0, Pref = dw0 + R g0.
@@ -70,6 +73,18 @@ class GovernorHydro : public engine::Block<GovernorHydro, 7, 6> {
   }
   std::array<double, 7> local(const double* y) const;
 
+ public:
+  static constexpr double kGateLeakPu = 1e-4;
+  // The gate the water sees (see the header comment), and its inverse for the initialisation.
+  template <class S>
+  static S hydraulic_gate(const S& g) {
+    using std::sqrt;
+    return 0.5 * (g + sqrt(g * g + 4 * kGateLeakPu * kGateLeakPu));
+  }
+  static double gate_for_hydraulic(double gh) { return gh - kGateLeakPu * kGateLeakPu / gh; }
+
+ private:
+
   std::string gen_id_;
   HygovParams p_;
   double Pref_ = 0;
@@ -86,7 +101,8 @@ void GovernorHydro::eval(double, const S* x, const S* xp, S* f) const {
   f[XI] = pi_.mode != Lim::Free ? S(xp[XI]) : S(p_.Tr * xp[XI] - el / p_.r);
   f[C] = x[C] - pi_.out(pi_out(x), p_.Gmax, p_.Gmin);
   f[G] = p_.Tg > 0 ? S(p_.Tg * xp[G] - (x[C] - x[G])) : S(x[G] - x[C]);
-  const S h = (x[Q] / x[G]) * (x[Q] / x[G]);
+  const S gh = hydraulic_gate(x[G]);
+  const S h = (x[Q] / gh) * (x[Q] / gh);
   f[Q] = p_.Tw * xp[Q] - (p_.Hdam - h);
   f[PM] = x[PM] - (p_.At * h * (x[Q] - p_.qNL) - p_.Dturb * dw * x[G]);
 }

@@ -132,7 +132,12 @@ class SyncMachine : public engine::Block<SyncMachine, 15, 13> {
   S k_flat(const S& m_d, const S& m_q) const {
     using std::sqrt;
     if (p_.saturate_q) return p_.psiT1_pu / sqrt(m_d * m_d + m_q * m_q);
-    return sqrt(p_.psiT1_pu * p_.psiT1_pu - m_q * m_q) / sqrt(m_d * m_d);  // salient: only L_ad saturates
+    // Salient: only L_ad saturates. Once |m_q| alone exceeds psiT1 no K_sd puts psi_at on psiT1
+    // (a Newton iterate may go there): the radicand is floored just above 0 (its derivative
+    // stays finite), so K falls through the Flat -> Exp boundary instead of becoming NaN.
+    const double floor = 1e-12 * p_.psiT1_pu * p_.psiT1_pu;
+    const S r = p_.psiT1_pu * p_.psiT1_pu - m_q * m_q;
+    return sqrt(r > floor ? r : S(floor)) / sqrt(m_d * m_d);
   }
   // Air-gap torque and the winding currents at y (for signals).
   struct Currents {

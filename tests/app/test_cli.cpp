@@ -86,8 +86,9 @@ TEST(Cli, PronyOfTheFaultResponseFindsTheInterAreaMode) {
   const auto modes = tcsim::io::read_csv(out + "/prony.csv");  // first column freq_hz
   bool found = false;
   for (size_t k = 0; k < modes.t.size(); ++k)
-    // The linearisation of st1a.yaml puts the inter-area mode at 0.607 Hz, 0.3 % damping.
-    found = found || (std::fabs(modes.t[k] - 0.607) < 0.01 && std::fabs(modes.rows[k][0] - 0.3) < 0.3);
+    // The linearisation of st1a.yaml (the book's torque input and classical parameters) puts the
+    // inter-area mode at 0.611 Hz, -0.48 % damping: slightly unstable, as in Kundur Example 12.6.
+    found = found || (std::fabs(modes.t[k] - 0.611) < 0.01 && std::fabs(modes.rows[k][0] - (-0.48)) < 0.3);
   EXPECT_TRUE(found) << slurp(out + "/prony.csv");
   EXPECT_EQ(run_cli("prony " + out + "/timeseries.csv --signal no.such.column").code, 1);
 }

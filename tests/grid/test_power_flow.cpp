@@ -388,5 +388,28 @@ TEST(PowerFlowCsv, ExactColumnsAndValues) {
   EXPECT_NE(table.find("G5"), std::string::npos);
 }
 
+
+TEST(Network, WholeCaseErrorsNameTheFile) {
+  // Errors about the case as a whole have no field to point at; they still name the file.
+  auto message = [](io::CaseSpec c) {
+    c.source_file = "cases/x/network.yaml";
+    try {
+      build_network(c);
+    } catch (const NetworkError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  io::CaseSpec none = two_bus(0.01, 0.1, 10, 5, 1.0, 0);
+  none.buses.clear();
+  EXPECT_EQ(message(none), "cases/x/network.yaml: the network has no buses");
+  io::CaseSpec two = two_bus(0.01, 0.1, 10, 5, 1.0, 0);
+  two.generators.push_back(generator("G2", "2", 0, 1.0, true));
+  EXPECT_EQ(message(two).rfind("cases/x/network.yaml: exactly one generator must have slack", 0), 0u) << message(two);
+  io::CaseSpec base = two_bus(0.01, 0.1, 10, 5, 1.0, 0);
+  base.base.s_mva = 0;
+  EXPECT_EQ(message(base).rfind("cases/x/network.yaml: base.s_mva", 0), 0u) << message(base);
+}
+
 }  // namespace
 }  // namespace tcsim::grid

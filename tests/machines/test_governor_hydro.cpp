@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "engine/jacobian_check.hpp"
 #include "machines/governor_hydro.hpp"
 #include "test_exciter_governor_util.hpp"
 
@@ -222,4 +223,34 @@ TEST(GovernorHydro, Deterministic) {
   ASSERT_TRUE(a.result.ok && b.result.ok);
   EXPECT_EQ(a.trace.t, b.trace.t);
   EXPECT_EQ(a.trace.y, b.trace.y);
+}
+
+TEST(GovernorHydro, ClosedGateAtGminZeroGivesNoNaN) {
+  // Gmin = 0 (the CIM default) with an algebraic servo: at the lower limit the gate is exactly 0,
+  // and h = (q/g)^2 divided by it. The residual and Jacobian must stay finite there, and a closed
+  // gate passes (next to) no water: the head equation's equilibrium flow is tiny.
+  HygovParams p;
+  p.Gmin = 0.0;
+  p.Tg = 0.0;
+  Rig r(p);
+  std::vector<double> y, yp;
+  r.sys.initialise(y, yp);
+  const int q = r.sys.layout().find("governor.G1.q");
+  ASSERT_GE(q, 0);
+  for (double qv : {0.0, 0.01}) {
+    y[r.g] = y[r.c] = 0.0;
+    y[q] = qv;
+    std::vector<double> F(y.size());
+    r.sys.residual(0, y.data(), yp.data(), F.data());
+    for (double f : F) EXPECT_TRUE(std::isfinite(f)) << "q = " << qv;
+    const auto J = tcsim::engine::dense_jacobian(r.sys, 0, y, yp, 1.0, 1.0);
+    for (double j : J) EXPECT_TRUE(std::isfinite(j)) << "q = " << qv;
+  }
+  // Closed-gate equilibrium of Tw q' = Hdam - h: the flow where h = Hdam is below 1e-3 pu.
+  y[r.g] = y[r.c] = 0.0;
+  y[q] = 1e-3;
+  std::vector<double> F(y.size());
+  yp.assign(y.size(), 0.0);
+  r.sys.residual(0, y.data(), yp.data(), F.data());
+  EXPECT_GT(F[q], 0.0);  // h > Hdam already at q = 1e-3: the equilibrium flow is smaller
 }

@@ -560,3 +560,26 @@ TEST(SyncMachine, TorqueInputHoldsTheMechanicalTorqueNotThePower) {
   EXPECT_NEAR(pm, pm_t, 1e-12);  // same operating point: at ω = 1 torque and power coincide
   EXPECT_NEAR(f_torque - f_power, pm / 1.02 - pm, 1e-12);  // F = 2H ω' - (T_m - T_e - D Δω)
 }
+
+TEST(SyncMachine, SalientPoleFlatSaturationStaysFiniteWhenTheQAxisFluxExceedsTheKnee) {
+  // Salient pole (only L_ad saturates): on the flat segment K_sd = sqrt(psiT1^2 - m_q^2)/|m_d|,
+  // which has no real value once the q-axis flux alone exceeds psiT1 (a Newton iterate can get
+  // there). The residual must stay finite so that the solver can cut its step.
+  SyncMachineParams p = kundur(true);
+  p.saturate_q = false;
+  Smib s(p, 0.9, 1.0, 0.3);
+  std::vector<double> y, yp;
+  s.sys.initialise(y, yp);
+  const int dir = s.gen->sat_mode() == SyncMachine::SatMode::Linear ? +1 : -1;
+  ASSERT_TRUE(s.gen->on_root(0, dir, 0.0, y.data(), yp.data()));  // Linear or Exp -> Flat
+  ASSERT_EQ(s.gen->sat_mode(), SyncMachine::SatMode::Flat);
+  for (auto v : {SyncMachine::psi_q, SyncMachine::psi_1q, SyncMachine::psi_2q, SyncMachine::psi_aq})
+    y[s.gen->var_index(v)] *= 3.0;  // |m_q| well above psiT1 = 0.9
+  std::vector<double> F(y.size()), g(2);
+  s.sys.residual(0, y.data(), yp.data(), F.data());
+  for (double f : F) EXPECT_TRUE(std::isfinite(f));
+  s.gen->roots(0, y.data(), yp.data(), g.data());
+  for (double gi : g) EXPECT_TRUE(std::isfinite(gi));
+  const auto J = engine::dense_jacobian(s.sys, 0, y, yp, 1.0, 1.0);
+  for (double j : J) EXPECT_TRUE(std::isfinite(j));
+}
