@@ -176,7 +176,8 @@ struct Simulator::Impl {
     if (vars.empty()) return {};
     return fmt::format("after the event at t = {:.6f} s nothing is connected to {} any more: it is "
                        "isolated (its equations {} have no terms left), and an isolated node has no "
-                       "solution. Keep a device on it or trip it together with its last connection.",
+                       "solution. Keep one of its connections closed, or give it a device of its own (a load or a "
+                       "shunt) so that its voltage is defined.",
                        t, owners, vars);
   }
 
