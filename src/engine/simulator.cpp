@@ -1,5 +1,7 @@
 #include "engine/simulator.hpp"
 
+#include "engine/instant.hpp"
+
 #include <fmt/format.h>
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
@@ -119,6 +121,7 @@ struct Simulator::Impl {
       check(IDASetLinearSolver(mem, LS, A), "IDASetLinearSolver");
       check(IDASetJacFn(mem, jac_fn), "IDASetJacFn");
       if (opt.max_step > 0) check(IDASetMaxStep(mem, opt.max_step), "IDASetMaxStep");
+      check(IDASetMaxNumSteps(mem, opt.max_num_steps), "IDASetMaxNumSteps");
       // A switching event can move the network solution far (a line trip that islands an area):
       // give the consistent-initialisation Newton more room than IDA's defaults (10/4/5).
       check(IDASetMaxNumItersIC(mem, 50), "IDASetMaxNumItersIC");
@@ -146,6 +149,36 @@ struct Simulator::Impl {
     if (flag < 0) return fmt::format("{} {}", flag_name(flag), last_error);
     IDAGetConsistentIC(mem, y, yp);
     return {};
+  }
+
+  // Equations that lost every term (all Jacobian entries of the row zero), e.g. the current
+  // balance of a bus that a trip left with no device: KLU would only say "singular". Returns the
+  // report naming them, or an empty string. Once per restart; never in the hot loop.
+  std::vector<double> jac_vals;
+  std::string empty_equations(double t) {
+    jac_vals.assign(sys.nnz(), 0.0);
+    sys.jacobian(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), 1.0, 1.0, jac_vals.data());
+    std::vector<char> nonzero(sys.size(), 0);
+    for (int k = 0; k < sys.nnz(); ++k)
+      if (jac_vals[k] != 0.0) nonzero[sys.row_idx()[k]] = 1;
+    std::string owners, vars;
+    std::vector<int> seen;
+    for (int i = 0; i < sys.size(); ++i) {
+      if (nonzero[i]) continue;
+      const auto& v = sys.variables()[i];
+      vars += (vars.empty() ? "" : ", ") + v.name;
+      if (std::find(seen.begin(), seen.end(), v.owner) == seen.end()) {
+        seen.push_back(v.owner);
+        owners += (owners.empty() ? "" : ", ") +
+                  (v.owner >= 0 ? sys.components()[v.owner]->name() : std::string("?"));
+      }
+    }
+    if (vars.empty()) return {};
+    return fmt::format("after the event at t = {:.6f} s nothing is connected to {} any more: it is "
+                       "isolated (its equations {} have no terms left), and an isolated node has no "
+                       "solution. Keep one of its connections closed, or give it a device of its own (a load or a "
+                       "shunt) so that its voltage is defined.",
+                       t, owners, vars);
   }
 
   std::string residual_summary(double t) const {
@@ -208,10 +241,8 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
     if (obs.record) obs.record(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
   };
   double t = t0;
-  // One notion of "the same instant" for the record grid, timed events and roots.
-  auto same_instant = [](double a, double b) {
-    return std::fabs(a - b) <= 1e-10 * std::max(1.0, std::fabs(a));
-  };
+  // One notion of "the same instant" for the record grid, timed events and roots: same_instant
+  // (engine/instant.hpp). Timed events of all components within it are fired together.
   if (m.sys.settle_modes(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp))) {
     m.init_ida(t);
     const std::string err = m.calc_ic(t, t + 1e-3);
@@ -232,6 +263,12 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
     m.store(y_event, yp_event);
     double t_next = std::min({t_end, m.sys.next_event_time(te), t0 + (k_rec)*dt});
     if (t_next <= te) t_next = te + 1e-3;
+    if (std::string iso = m.empty_equations(te); !iso.empty()) {
+      res.ok = false;
+      res.t_reached = te;
+      res.message = iso;
+      return false;
+    }
     for (int pass = 0; pass < m.opt.max_mode_iterations; ++pass) {
       m.init_ida(te);
       std::string err = m.calc_ic(te, t_next);
@@ -240,7 +277,7 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       if (!err.empty() && !relaxed) {
         relaxed = true;
         m.load(y_event, yp_event);
-        if (m.sys.relax_for_consistency()) {
+        if (m.sys.relax_for_consistency(te, y_event.data(), yp_event.data())) {
           m.init_ida(te);
           err = m.calc_ic(te, t_next);
         }
@@ -271,6 +308,19 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       double tret = t;
       const int flag = IDASolve(m.mem, tout, &tret, m.y, m.yp, IDA_NORMAL);
       if (obs.progress) obs.progress(tret);
+      if (flag == IDA_TOO_MUCH_WORK) {
+        res.ok = false;
+        res.t_reached = tret;
+        res.message = fmt::format(
+            "IDA failed at t = {:.6f} s: IDA_TOO_MUCH_WORK, {} internal steps (max_num_steps) taken "
+            "without reaching the next output at t = {:.6f} s{}; raise max_num_steps "
+            "(simulation.max_num_steps in a case) or the step limit, or record less often; if the "
+            "solution is running away instead, see the worst residual equations:\n{}",
+            tret, m.opt.max_num_steps, tout,
+            m.opt.max_step > 0 ? fmt::format(" with max_step = {:g} s", m.opt.max_step) : "",
+            m.residual_summary(tret));
+        break;
+      }
       if (flag < 0) {
         res.ok = false;
         res.t_reached = tret;

@@ -173,6 +173,7 @@ struct LoadSpec {
   double p_mw = 0, q_mvar = 0;
   ZipSpec p_model, q_model;
   double v_threshold_pu = 0.7;  // constant-power/current parts become constant-Z below this
+  double v_hysteresis_pu = 0.02;  // ... and return above v_threshold_pu + this
   SourceLoc where;
   template <class V> void fields(V& v) {
     v.loc(where);
@@ -183,6 +184,7 @@ struct LoadSpec {
     v.sub("p_model", p_model, {.doc = "ZIP fractions of P (default constant power)"});
     v.sub("q_model", q_model, {.doc = "ZIP fractions of Q (default constant power)"});
     v.num("v_threshold_pu", v_threshold_pu, {.def = 0.7, .min = 0, .max = 1, .min_open = true, .doc = "below this, non-Z parts become constant Z"});
+    v.num("v_hysteresis_pu", v_hysteresis_pu, {.def = 0.02, .min = 0, .max = 0.3, .doc = "low-voltage mode ends when |V| rises above v_threshold_pu + this (no chattering at the threshold)"});
   }
 };
 
@@ -222,6 +224,7 @@ struct SimulationSpec {
   std::string formulation = "phasor";
   double rtol = 1e-6, atol = 1e-8;
   double max_step = 0.0;  // s, 0 = solver's choice
+  long max_num_steps = 100000;
   long seed = 1;
   SourceLoc where;
   template <class V> void fields(V& v) {
@@ -231,6 +234,7 @@ struct SimulationSpec {
     v.num("rtol", rtol, {.def = 1e-6, .min = 1e-12, .max = 1e-1, .doc = "IDA relative tolerance"});
     v.num("atol", atol, {.def = 1e-8, .min = 1e-14, .max = 1e-1, .doc = "IDA absolute tolerance"});
     v.num("max_step", max_step, {.def = 0.0, .min = 0, .doc = "largest solver step, s (0 = unlimited)"});
+    v.integer("max_num_steps", max_num_steps, {.def = 100000, .min = 1, .doc = "most IDA internal steps between two outputs (record instants, events) before the run stops with IDA_TOO_MUCH_WORK"});
     v.integer("seed", seed, {.def = 1, .min = 0, .doc = "seed of every random source in the case"});
   }
 };
