@@ -51,7 +51,8 @@ struct StaticClamp : LimitModes {
   // limit for a while (an upstream block clamped at the same value, a held sample equal to the
   // limit) would otherwise make the root function identically zero, which IDA's root finder
   // rejects ("root found at and very near t": it tests for exact zeros). Engaging 1e-12 late
-  // changes nothing physical.
+  // changes nothing physical. (Regression: three-area case A with the pole-shift controller,
+  // whose output limit equals the TCSC's dkB limit, stopped at t = 9.67 s without it.)
   static double band(double limit) { return 1e-12 * std::max(1.0, std::fabs(limit)); }
 
   template <class S, class H, class L>

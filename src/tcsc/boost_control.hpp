@@ -2,8 +2,12 @@
 //   e = kB_ref + clamp(dkB, dkB_min, dkB_max) - kB_measured
 // drives a PI, Kp + 1/(s Tc), whose output advances the firing: alpha_order = alpha_0 - PI(e)
 // (a larger boost needs a wider conduction, i.e. a smaller firing angle), clamped to
-// [alpha_min, alpha_max]. While the order sits on a limit the integrator is frozen
-// (conditional integration), so there is no wind-up to unwind when the error reverses.
+// [alpha_min, alpha_max]. Anti-windup by back-calculation (Astrom & Hagglund, Advanced PID
+// Control, ISA 2006, §3.5): while the order is clamped the integrator is driven towards the value
+// that puts the PI output on the limit, Tc xi' = e + (Tc/Tt)(y_sat - y), so there is no wind-up to
+// unwind when the error reverses. Unlike freezing the integrator (conditional integration), this
+// has no sliding regime: with a persistent demand the unclamped order rests just beyond the limit
+// (by Tt e / Tc) instead of chattering across it.
 //
 // The same control serves both formulations: the phasor model measures kB from its own firing
 // angle through a lag, the EMT model from a fundamental-frequency measurement of the capacitor
@@ -40,10 +44,13 @@ class BoostControl {
   S alpha_order(const S& e, const S& xi) const {
     return order_lim_.out(alpha_order_free(e, xi), a_max_, a_min_);
   }
-  // Residual of the integrator, Tc xi' = e, frozen at a limit.
+  // Residual of the integrator, Tc xi' = e + (Tc/Tt)(y_sat - y) with y = Kp e + xi the PI output
+  // and y_sat the output that gives the clamped order (y_sat = y while free).
   template <class S>
-  S integrator_residual(const S& e, const S& xi_dot) const {
-    return order_lim_.mode == engine::Lim::Free ? S(p_.Tc * xi_dot - e) : S(xi_dot);
+  S integrator_residual(const S& e, const S& xi, const S& xi_dot) const {
+    if (order_lim_.mode == engine::Lim::Free) return p_.Tc * xi_dot - e;
+    const double y_sat = (alpha0_ - (order_lim_.mode == engine::Lim::High ? a_max_ : a_min_)) / scale_;
+    return p_.Tc * xi_dot - e - p_.Tc / p_.Tt * (y_sat - (p_.Kp * e + xi));
   }
 
   // Root functions: [0,1] the dkB clamp, [2,3] the firing-order clamp.

@@ -14,6 +14,7 @@ namespace tcsim::tcsc {
 struct BoostControlParams {
   double Kp = 10.0;           // PI proportional gain, angle unit per unit kB
   double Tc = 0.05;           // s, PI integral time: Kp + 1/(s Tc)
+  double Tt = 0.05;           // s, anti-windup tracking time (back-calculation)
   std::string angle_unit = "deg";  // unit of the PI output
   double Tm = 0.0083;         // s, kB measurement lag
   double Tf = 0.0167;         // s, firing/response lag
@@ -24,6 +25,7 @@ struct BoostControlParams {
     using io::Num;
     v.num("Kp", Kp, Num{.def = 10.0, .min = 0, .doc = "PI proportional gain (paper appendix: 10), angle_unit per unit kB"});
     v.num("Tc_s", Tc, Num{.def = 0.05, .min = 0, .min_open = true, .doc = "PI integral time, Kp + 1/(s Tc) (paper appendix: 0.05 s)"});
+    v.num("Tt_s", Tt, Num{.def = 0.05, .min = 0, .min_open = true, .doc = "anti-windup tracking time of the PI at a firing-order limit (back-calculation; default = Tc)"});
     v.text("angle_unit", angle_unit, {.def = std::string("deg"), .choices = {"deg", "rad"},
            .doc = "unit of the PI output (firing-angle order); the paper does not say; deg is PSCAD's firing-order convention"});
     v.num("Tm_s", Tm, Num{.def = 0.0083, .min = 0, .doc = "kB measurement lag (default: half a 60 Hz cycle, the mean delay of a one-cycle DFT)"});

@@ -3,7 +3,7 @@
 // (tcsc_circuit.hpp), beta = pi - alpha following the boost control (boost_control.hpp):
 //
 //   Tm kB_m' = kB(alpha) - kB_m                   measured boost (kB = X(pi - alpha)/X_C)
-//   Tc xi'   = e,  e = kB_ref + dkB - kB_m        PI integrator (frozen at an order limit)
+//   Tc xi'   = e,  e = kB_ref + dkB - kB_m        PI integrator (back-calculation at an order limit)
 //   Tf alpha' = alpha_order - alpha                firing/response lag
 //   I_from = (V_from - V_to) / (-j X),  I_to = -I_from     currents drawn from the buses
 //
@@ -70,7 +70,7 @@ void TcscPhasor::eval(double, const S* x, const S* xp, S* f) const {
   const S kb = circuit_.kb(S(M_PI - x[ALPHA]));
   const S e = ctl_.error(dkb_in, x[KBM]);
   f[KBM] = p.Tm > 0 ? S(p.Tm * xp[KBM] - (kb - x[KBM])) : S(x[KBM] - kb);
-  f[XI] = ctl_.integrator_residual(e, xp[XI]);
+  f[XI] = ctl_.integrator_residual(e, x[XI], xp[XI]);
   const S order = ctl_.alpha_order(e, x[XI]);
   f[ALPHA] = p.Tf > 0 ? S(p.Tf * xp[ALPHA] - (order - x[ALPHA])) : S(x[ALPHA] - order);
   // Series admittance 1/(-jX) = j/X (X capacitive positive, pu on the bus base).

@@ -224,9 +224,11 @@ TEST(TcscPhasor, FiringOrderLimitHoldsWithoutWindup) {
   const double kb_lim = kPaper.kb((180.0 - 150.0) * M_PI / 180);
   EXPECT_NEAR(at(o, o.kb, 1.9), kb_lim, 1e-5);
   EXPECT_NEAR(at(o, o.alpha, 1.9), 150.0 * M_PI / 180, 1e-7);
-  // Released as soon as the demand drops: back at kB_ref quickly, as with no limit at all
-  // (a wound-up integrator would hold the order at the limit for seconds).
-  EXPECT_NEAR(at(o, o.kb, 2.6), 1.75, 0.01);
+  // Released as soon as the demand drops: off the limit within a few tenths of a second and near
+  // kB_ref. A wound-up integrator (1.8 s of e = 0.37 at 20 deg/s per unit: 13 deg) would hold the
+  // order on the limit for about 1.5 s after the release.
+  EXPECT_LT(at(o, o.kb, 2.3), kb_lim - 0.2);
+  EXPECT_NEAR(at(o, o.kb, 2.6), 1.75, 0.05);
   EXPECT_NEAR(o.kb.back(), 1.75, 1e-5);
   EXPECT_EQ(r.tc->control().order_mode(), engine::Lim::Free);
 }
@@ -268,18 +270,20 @@ TEST(TcscPhasor, RejectsFiringLimitsInsideTheResonance) {
   EXPECT_THROW(tcsc::TcscPhasor(s, "A", "B", 60, 529, 100), std::invalid_argument);
 }
 
-TEST(TcscPhasor, DkbRestingExactlyOnItsLimitDoesNotStallTheRootFinder) {
-  // The supplementary controller's own output limit equal to the module's dkB limit holds dkB
-  // exactly on it: the clamp's root function must not be identically zero when another root
-  // (here the firing-order limit) fires, or IDA refuses ("root found at and very near t").
+TEST(TcscPhasor, PersistentDemandAtTheOrderLimitDoesNotChatter) {
+  // dkB exactly at its own limit and a boost demand the firing-order limit cannot meet: the order
+  // rests on alpha_min with a bounded number of mode changes (a frozen integrator would slide
+  // along the limit in ever shorter releases), and the module returns to kB_ref afterwards.
   tcsc::BoostControlParams p;
-  p.alpha_min_deg = 150.0;  // kB(150 deg) = 2.18 < 1.75 + 0.5: the order limit is reached too
+  p.alpha_min_deg = 150.0;  // kB(150 deg) = 2.18 < 1.75 + 0.5
   p.dkb_max = 0.5;
   Rig r(p);
   r.dkb->add_step(0.2, 0.5);
   r.dkb->add_step(1.5, -0.5);
-  auto o = r.run(4.0);
+  auto o = r.run(8.0);
   ASSERT_TRUE(o.res.ok) << o.res.message;
-  EXPECT_NEAR(at(o, o.kb, 1.4), kPaper.kb((180.0 - 150.0) * M_PI / 180), 1e-5);
-  EXPECT_GE(o.res.stats.root_events, 2);
+  EXPECT_LE(o.res.stats.root_events, 6);
+  EXPECT_NEAR(at(o, o.kb, 1.45), kPaper.kb((180.0 - 150.0) * M_PI / 180), 1e-4);
+  EXPECT_NEAR(at(o, o.alpha, 1.45), 150.0 * M_PI / 180, 1e-4);
+  EXPECT_NEAR(o.kb.back(), 1.75, 1e-4);
 }
