@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "grid/phasor_branch.hpp"
 #include "grid/phasor_bus.hpp"
 
 namespace tcsim::grid {
@@ -89,7 +90,7 @@ bool FaultedLine::on_time_event(double t, double*, double*) {
 }
 
 void FaultedLine::signal_names(std::vector<std::string>& names) const {
-  for (const char* q : {".p_mw", ".q_mvar", ".p_to_mw", ".q_to_mvar", ".i_pu"}) names.push_back(name() + q);
+  for (const char* q : kBranchSignals) names.push_back(name() + q);
 }
 
 void FaultedLine::signals(double t, const double* y, const double* yp, double* out) const {
@@ -97,14 +98,7 @@ void FaultedLine::signals(double t, const double* y, const double* yp, double* o
   for (int j = 0; j < 6; ++j) x[j] = y[var_[j]];
   eval(t, x.data(), yp, f.data());
   if (!closed_) f = {};  // the dead node's holding conductance is no line flow
-  // S = V conj(I), I drawn from the bus into the line: power entering the line at each end.
-  const cplx vf(x[0], x[1]), vt(x[4], x[5]), i_f(f[0], f[1]), i_t(f[4], f[5]);
-  const cplx sf = vf * std::conj(i_f) * s_base_mva_, st = vt * std::conj(i_t) * s_base_mva_;
-  out[0] = sf.real();
-  out[1] = sf.imag();
-  out[2] = st.real();
-  out[3] = st.imag();
-  out[4] = std::abs(i_f);
+  branch_end_signals({x[0], x[1]}, {x[4], x[5]}, {f[0], f[1]}, {f[4], f[5]}, s_base_mva_, out);
 }
 
 }  // namespace tcsim::grid

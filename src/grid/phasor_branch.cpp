@@ -24,22 +24,25 @@ bool PhasorBranch::on_time_event(double t, double*, double*) {
   return closed_ != before;
 }
 
+void branch_end_signals(std::complex<double> vf, std::complex<double> vt, std::complex<double> i_from,
+                        std::complex<double> i_to, double s_base_mva, double* out) {
+  const auto sf = vf * std::conj(i_from) * s_base_mva, st = vt * std::conj(i_to) * s_base_mva;
+  out[0] = sf.real();
+  out[1] = sf.imag();
+  out[2] = st.real();
+  out[3] = st.imag();
+  out[4] = std::abs(i_from);
+}
+
 void PhasorBranch::signal_names(std::vector<std::string>& names) const {
-  for (const char* q : {".p_mw", ".q_mvar", ".p_to_mw", ".q_to_mvar", ".i_pu"}) names.push_back(name() + q);
+  for (const char* q : kBranchSignals) names.push_back(name() + q);
 }
 
 void PhasorBranch::signals(double t, const double* y, const double* yp, double* out) const {
   std::array<double, 4> x, f{};
   for (int j = 0; j < 4; ++j) x[j] = y[var_[j]];
   eval(t, x.data(), yp, f.data());
-  // S = V conj(I), with I drawn from the bus into the branch: power flowing into the branch.
-  const std::complex<double> vf(x[0], x[1]), vt(x[2], x[3]), i_f(f[0], f[1]), i_t(f[2], f[3]);
-  const auto sf = vf * std::conj(i_f) * s_base_mva_, st = vt * std::conj(i_t) * s_base_mva_;
-  out[0] = sf.real();
-  out[1] = sf.imag();
-  out[2] = st.real();
-  out[3] = st.imag();
-  out[4] = std::abs(i_f);
+  branch_end_signals({x[0], x[1]}, {x[2], x[3]}, {f[0], f[1]}, {f[2], f[3]}, s_base_mva_, out);
 }
 
 }  // namespace tcsim::grid

@@ -13,6 +13,12 @@
 
 namespace tcsim::grid {
 
+// The recorded end quantities of a two-port series element, S = V conj(I) with I drawn from the
+// bus into it (power entering at each end), MW/Mvar: out = [p_mw, q_mvar, p_to_mw, q_to_mvar, i_pu].
+inline const char* const kBranchSignals[] = {".p_mw", ".q_mvar", ".p_to_mw", ".q_to_mvar", ".i_pu"};
+void branch_end_signals(std::complex<double> vf, std::complex<double> vt, std::complex<double> i_from,
+                        std::complex<double> i_to, double s_base_mva, double* out);
+
 class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
  public:
   PhasorBranch(const Branch& br, std::string from_id, std::string to_id, double s_base_mva);

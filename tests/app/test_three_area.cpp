@@ -9,12 +9,14 @@
 #include <iostream>
 
 #include "analysis/modal.hpp"
+#include "modal_helpers.hpp"
 #include "app/model_builder.hpp"
 #include "app/recorder.hpp"
 #include "engine/simulator.hpp"
 #include "io/case_loader.hpp"
 
 using namespace tcsim;
+using namespace tcsim::test;
 
 namespace {
 
@@ -43,28 +45,6 @@ double bus_v(const grid::PowerFlowResult& pf, const std::string& id) {
   return NAN;
 }
 
-// Electromechanical modes (indices into r.modes), slowest first: oscillatory, 0.2-2 Hz, led by a
-// rotor angle or speed state. (The system-frequency mode, all machines in phase with the
-// governors, is slower: 0.17 Hz.)
-std::vector<int> electromechanical(const analysis::ModalResult& r) {
-  std::vector<int> em;
-  for (int i = 0; i < static_cast<int>(r.modes.size()); ++i) {
-    const auto& m = r.modes[i];
-    if (m.imag <= 0 || m.freq_hz < 0.2 || m.freq_hz > 2.0 || m.dominant.empty()) continue;
-    const std::string& s = r.states[m.dominant[0].state];
-    if (s.find(".delta") != std::string::npos || s.find(".omega") != std::string::npos) em.push_back(i);
-  }
-  return em;
-}
-
-std::complex<double> speed_shape(const analysis::ModalResult& r, int i, const std::string& g) {
-  for (int k = 0; k < static_cast<int>(r.states.size()); ++k)
-    if (r.states[k] == "gen." + g + ".omega") return r.right(k, i);
-  ADD_FAILURE() << "no speed state for " << g;
-  return {};
-}
-
-double phase_cos(std::complex<double> a, std::complex<double> b) { return std::cos(std::arg(a / b)); }
 
 struct FlowCase {
   const char* file;
