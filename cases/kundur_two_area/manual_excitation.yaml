@@ -1,6 +1,6 @@
 # Kundur two-area system with detailed machines and constant field voltage (manual excitation),
 # constant mechanical power, loads P constant-current and Q constant-impedance; no disturbance.
-# Kundur (1994) Example 12.6. Machine data from ../shared/data/kundur_two_area.yaml [C][D]: all
+# Kundur (1994) Example 12.6. Machine data [C][D] (docs/data-sources.md): all
 # four machines on 900 MVA, 20 kV; H = 6.5 s (G1, G2) and 6.175 s (G3, G4); saturation Asat 0.015,
 # Bsat 9.6, psiT1 0.9; KD = 0. The area-2 block differs only in H_s.
 # The book's modelling choices for this example (tcsim's defaults are power / exact):

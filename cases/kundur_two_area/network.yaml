@@ -1,11 +1,11 @@
 # Kundur two-area, four-machine system: network and load-flow dispatch.
 # Kundur, Power System Stability and Control (1994), Example 12.6, Fig. E12.8.
-# Numbers as collected in ../shared/data/kundur_two_area.yaml, whose sources are
+# The book's numbers as reproduced by (full citations and a table in docs/data-sources.md)
 #   [C] CRESYM/colib0.github.io pages/testCases/kundur_two_area_system/index.md (commit d56206b6)
 #   [D] dynawo TwoAreas Network/Kundur1 Modelica
 #   [O] OpenIPSL Examples/TwoAreas/Two_Areas_PSSE_AVR.mo
-# Published load flows to compare with: [C] Tables 9/10 (Dynawo) and [O] (PSS/E initial values),
-# both in that data file; tests/grid/test_kundur.cpp checks ours against them.
+# Published load flows to compare with: [C] Tables 9/10 (Dynawo) and [O] (PSS/E initial values);
+# tests/grid/test_kundur.cpp holds them and checks ours against them.
 name: kundur_two_area
 description: >
   Kundur Example 12.6 two-area system, 11 buses, 4 generators on 20/230 kV step-up transformers;

@@ -1,6 +1,6 @@
 # Kundur two-area system as manual_excitation.yaml, with IEEE ST1A thyristor exciters on all four
 # machines: KA = 200, TR = 0.01 s, TA = 0, no transient gain reduction (TB = TC), no PSS;
-# limits from ../shared/data/kundur_two_area.yaml (PES-TR18 Table 4 via [C]): VA, VR within ±4.
+# limits from PES-TR18 Table 4 via [C] (docs/data-sources.md): VA, VR within ±4.
 extends: manual_excitation.yaml
 name: kundur_st1a
 

@@ -1,6 +1,6 @@
 # Kundur two-area system with ST1A exciters (st1a.yaml) and a speed-input PSS on every machine,
-# built from the lead_lag controller: Kundur Example 12.6 PSS data via
-# ../shared/data/kundur_two_area.yaml [C] Table 5: KS = 20, TW = 10 s, T1 = 0.05 s, T2 = 0.02 s,
+# built from the lead_lag controller: Kundur Example 12.6 PSS data via [C] Table 5
+# (docs/data-sources.md): KS = 20, TW = 10 s, T1 = 0.05 s, T2 = 0.02 s,
 # T3 = 3 s, T4 = 5.4 s, output limits +-0.05 pu (LSmax/LSmin). Input: rotor speed deviation (pu);
 # output: the exciter's supplementary input Vs at its voltage-error summing point.
 extends: st1a.yaml

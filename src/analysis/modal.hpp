@@ -1,7 +1,7 @@
 // Small-signal analysis of the DAE F(t, y, y') = 0 at an equilibrium (y' = 0): linearise with the
 // engine's exact Jacobians, eliminate the algebraic variables, eigen-decompose the state matrix and
 // rank the states of each mode by participation (Kundur, Power System Stability and Control,
-// §12.2). The phasor formulation is the one analysed (../shared/DESIGN.md §3).
+// §12.2). The phasor formulation is the one analysed (docs/design.md §3).
 //
 // Linearisation: split y into differential x and algebraic z (the engine's VarType). Every
 // variable owns the residual row of the same index, so

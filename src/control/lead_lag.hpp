@@ -1,5 +1,5 @@
-// Conventional lead-lag damping controller as a continuous DAE block (../shared/DESIGN.md §4,
-// "Supplementary controllers"). Structure of Kundur's PSS (Power System Stability and Control,
+// Conventional lead-lag damping controller as a continuous DAE block (docs/design.md §5,
+// "Models and where they live"). Structure of Kundur's PSS (Power System Stability and Control,
 // Fig. 12.13) and of the paper's conventional TCSC controller (Rai et al. 2013):
 //
 //   v  = input_scale · (x_in − x_in0)                         deviation from the t = 0 value

@@ -1,5 +1,5 @@
 // The adaptive pole-shift controller (control/pole_shift.hpp, paper §II) as an engine component:
-// a sampled task with zero-order hold (../shared/DESIGN.md §2 "Sampled tasks", §5).
+// a sampled task with zero-order hold (docs/design.md §2 "Sampled tasks", §6).
 //
 // Samples are timed events at t_k = k·Ts (k integer, computed as k * Ts so no drift accumulates).
 // At each sample: y = input_scale·(x_in − x_in0), u = controller.step(y, 0) — reference 0, i.e.

@@ -1,7 +1,7 @@
 // Pole-shift design (paper eq. 9–12): for the identified A, B and a pole-shift factor α, solve
 //   A(α z⁻¹) = A(z⁻¹) F(z⁻¹) + B(z⁻¹) G(z⁻¹),   F = 1 + f1 z⁻¹ + … (nf = nb − 1),
 //                                               G = g0 + g1 z⁻¹ + … (ng = na − 1),
-// with B = b1 z⁻¹ + … + b_nb z⁻ⁿᵇ (DESIGN §5), as M w = L(α), w = [f1..f_nf, g0..g_ng],
+// with B = b1 z⁻¹ + … + b_nb z⁻ⁿᵇ (docs/design.md §6), as M w = L(α), w = [f1..f_nf, g0..g_ng],
 // L(α)_k = a_k (α^k − 1) for k ≤ na, 0 beyond (eq. 12). The control law is u = −(G/F) y (eq. 9).
 // The roots of A(αz⁻¹) are α times those of A, so |α| < 1/λmax keeps the loop stable.
 #pragma once

@@ -1,14 +1,14 @@
-// Constrained extended recursive least squares (paper eq. 2–8, typos fixed per DESIGN §5) for
+// Constrained extended recursive least squares (paper eq. 2–8; typos fixed: docs/design.md §6):
 //   A(z⁻¹) y(t) = B(z⁻¹) u(t) + C(z⁻¹) e(t),
 //   A = 1 + a1 z⁻¹ + … + a_na z⁻ⁿᵃ,  B = z^-(nd-1) (b1 z⁻¹ + … + b_nb z⁻ⁿᵇ),  C = 1 + c1 z⁻¹ + …,
-// i.e. b1 multiplies u(t − nd). With nd = 1 this is DESIGN §5's B = b1 z⁻¹ + … (the paper's
+// i.e. b1 multiplies u(t − nd). With nd = 1 this is docs/design.md §6's B = b1 z⁻¹ + … (the paper's
 // "B = 1 + …" is a typo). θ = [a1..a_na, b1..b_nb, c1..c_nc], Ψ(t) = [−y(t−1)..−y(t−na),
 // u(t−nd)..u(t−nd−nb+1), ε(t−1)..ε(t−nc)] (eq. 3–4), e approximated by the residual ε (eq. 5).
 //
 // Per update (eq. 6–8):
 //   ε = y − Ψᵀθ̂(t−1)                        a-priori error
 //   K = PΨ / (λ + ΨᵀPΨ)                     eq. 6b, with '+' (the paper's '−' is a typo)
-//   Δ = K ε,  N1 = max(‖θ̂(t−1)‖, n1_floor),  N2 = ‖Δ‖ (a-priori error, DESIGN §5)
+//   Δ = K ε,  N1 = max(‖θ̂(t−1)‖, n1_floor),  N2 = ‖Δ‖ (a-priori error, docs/design.md §6)
 //   β = 1 if N2 ≤ β0 N1, else β0 N1 / N2     eq. 8, see below
 //   θ̂(t) = θ̂(t−1) + β Δ                     eq. 7
 //   P = (P − β K ΨᵀP) / λ                    eq. 6c (β = 1: as printed), symmetrised, bounded

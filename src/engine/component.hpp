@@ -1,4 +1,4 @@
-// Component: the unit the DAE is assembled from (../shared/DESIGN.md §2).
+// Component: the unit the DAE is assembled from (docs/design.md §2).
 //
 // A component owns a slice of variables (each with the residual row of the same index) and may
 // add terms into rows owned by others (a KCL node row, a summing junction). The system residual is

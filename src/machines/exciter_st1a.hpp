@@ -14,8 +14,8 @@
 // y = u), TB = TC (or TB = TC = 0) is a pass-through; TB = 0 with TC > 0 is an improper lead and
 // is rejected, as is KF != 0 with TF = 0.
 //
-// Transient gain reduction (TGR) is just the first lead-lag. Kundur Example 12.6 (data in
-// ../shared/data/kundur_two_area.yaml, from PES-TR18): KA = 200, TR = 0.01, TA = 0,
+// Transient gain reduction (TGR) is just the first lead-lag. Kundur Example 12.6 (data from
+// PES-TR18 Table 4 via CRESYM colib; docs/data-sources.md): KA = 200, TR = 0.01, TA = 0,
 //   "no TGR"  : TB = TC (e.g. both 0)  -> steady and transient gain 200;
 //   "with TGR": TB = 10, TC = 1        -> transient gain KA TC/TB = 20.
 //

@@ -1,5 +1,5 @@
 // HYGOV hydro governor and turbine (PSS/E HYGOV without deadband; PES-TR1 2013 §3 "HYGOV";
-// CIM GovHydro1; structure as in Dynawo HyGov.mo and ANDES hygov.py, ../shared/data/models.md):
+// CIM GovHydro1; structure as in Dynawo HyGov.mo and ANDES hygov.py; docs/data-sources.md):
 //
 //   filter       Tf e' = (Pref - dw - R c) - e                  dw = omega - 1, R permanent droop
 //   velocity     el = e limited to [-VELM, VELM]                static limit (PSS/E, Dynawo)
@@ -37,7 +37,7 @@ using engine::Lim;
 using engine::NonWindup;
 using engine::StaticClamp;
 
-// Defaults: the CIM GovHydro1 typical values (../shared/data/models.md).
+// Defaults: the CIM GovHydro1 typical values (docs/data-sources.md, "Model defaults").
 
 class GovernorHydro : public engine::Block<GovernorHydro, 7, 6> {
  public:

@@ -20,7 +20,7 @@
 // V = (v_d + j v_q) e^{j(δ - π/2)}; currents i_d, i_q are positive out of the machine (generator
 // convention, Kundur §3.1).
 //
-// Formulation (DESIGN.md §3):
+// Formulation (docs/design.md §3):
 //   phasor: stator flux derivatives dropped AND ω = 1 in the stator EMFs (ω ψ → ψ), the pair of
 //           simplifications Kundur §5.1 recommends together because their effects on the
 //           low-frequency response largely cancel; the swing equation keeps ω in T_m = P_m/ω and

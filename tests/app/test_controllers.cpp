@@ -72,7 +72,8 @@ TEST(PlantCase, TracksTheSquareWaveWithinTheActuatorLimits) {
 TEST(PoleShiftCli, PrintsTheEq20Design) {
   auto r = run_cli("poleshift --a -1.374,0.457,0.096 --b 0.025,0.031,-0.076 --alpha 0.5952 --json");
   ASSERT_EQ(r.code, 0) << r.err;
-  // F = 1 + 0.647 z^-1 + 0.589 z^-2 (DESIGN §5; the paper prints 0.644, 0.585 from rounded a, b).
+  // F = 1 + 0.647 z^-1 + 0.589 z^-2 (docs/design.md §6; the paper prints 0.644, 0.585 from
+  // rounded a, b).
   EXPECT_NE(r.out.find("\"F\": [1, 0.6465"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"G\": [-3.614"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"closed_loop_poles\""), std::string::npos);

@@ -30,7 +30,7 @@ TEST(PoleShiftDesign, Eq20FromThePrintedModel) {
   ASSERT_EQ(d.F.size(), 3u);
   ASSERT_EQ(d.G.size(), 3u);
   EXPECT_EQ(d.F[0], 1.0);
-  // DESIGN §5: F ≈ 1 + 0.647 z⁻¹ + 0.589 z⁻², −G ≈ 3.61 − 4.66 z⁻¹ − 0.74 z⁻².
+  // docs/design.md §6: F ≈ 1 + 0.647 z⁻¹ + 0.589 z⁻², −G ≈ 3.61 − 4.66 z⁻¹ − 0.74 z⁻².
   EXPECT_NEAR(d.F[1], 0.647, 0.0005);
   EXPECT_NEAR(d.F[2], 0.589, 0.0005);
   EXPECT_NEAR(-d.G[0], 3.61, 0.005);

@@ -1,5 +1,6 @@
-// Kundur two-area system (Example 12.6) against the published load flows collected in
-// ../shared/data/kundur_two_area.yaml: [C] Tables 9/10 (Dynawo) and OpenIPSL's PSS/E values.
+// Kundur two-area system (Example 12.6) against the published load flows, copied below:
+// [C] CRESYM colib kundur_two_area_system page (commit d56206b6) Tables 9/10, Dynawo's load
+// flow, and OpenIPSL's Two_Areas_PSSE initial values (PSS/E); see docs/data-sources.md.
 #include <gtest/gtest.h>
 
 #include <cmath>

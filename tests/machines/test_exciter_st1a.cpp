@@ -35,7 +35,8 @@ struct Rig {
   }
 };
 
-// Kundur Example 12.6 / PES-TR18 ST1A (kundur_two_area.yaml), no transient gain reduction.
+// Kundur Example 12.6 / PES-TR18 ST1A (Table 4, via CRESYM colib; docs/data-sources.md), no
+// transient gain reduction.
 ST1AParams kundur_no_tgr() {
   ST1AParams p;
   p.TR = 0.01;

@@ -1,4 +1,4 @@
-// HYGOV (PES-TR1 / PSS/E form, ../shared/data/models.md): initialisation, small-signal response
+// HYGOV (PES-TR1 / PSS/E form, docs/data-sources.md): initialisation, small-signal response
 // against the hand-linearised block diagram, the non-minimum-phase dip of twice the gate change,
 // velocity and gate limits, AD Jacobians in each mode, determinism.
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Synchronous machine (issue 3): parameter conversion, initialisation, Jacobian, and the classic
 // validations: open-circuit field step, steady-state torque-angle relation, undisturbed and
 // small-disturbance single-machine-infinite-bus runs. Data: Kundur two-area machines
-// (../shared/data/kundur_two_area.yaml: 900 MVA, 20 kV).
+// (Kundur 1994 Example 12.6 via CRESYM colib and Dynawo, docs/data-sources.md: 900 MVA, 20 kV).
 #include <gtest/gtest.h>
 
 #include <algorithm>
