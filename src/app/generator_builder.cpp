@@ -6,6 +6,7 @@
 
 #include "engine/held_value.hpp"
 #include "io/input_error.hpp"
+#include "machines/classical_machine.hpp"
 #include "machines/exciter_st1a.hpp"
 #include "machines/governor_hydro.hpp"
 #include "machines/governor_steam.hpp"
@@ -40,7 +41,12 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
   GeneratorControls controls;
   for (size_t k = 0; k < spec.generators.size(); ++k) {
     const io::GeneratorSpec& g = spec.generators[k];
-    if (!g.machine) bad(g, "machine", "a dynamic run needs a machine model for every generator");
+    if (!g.machine && !g.machine_classical)
+      bad(g, "machine", "a dynamic run needs a machine model (machine or machine_classical) for every generator");
+    if (g.machine && g.machine_classical)
+      bad(g, "machine_classical", "give one machine model, machine or machine_classical, not both");
+    if (g.machine_classical && g.exciter_st1a)
+      bad(g, "exciter_st1a", "the classical machine has a constant EMF behind X'd: it takes no exciter");
     if (g.governor_steam && g.governor_hydro)
       bad(g, "governor_hydro", "give one governor: governor_steam or governor_hydro, not both");
     const int b = net.bus(g.bus);
@@ -53,19 +59,30 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
     // A machine connects at its own voltage level: a factor of 2 between its rated kV and its
     // bus's nominal kV is a missing step-up transformer or a bus left at the wrong level, and
     // would silently run the machine at that many per unit of its own base.
-    const double kv_ratio = g.machine->V_kv / setup.bus_v_kv;
+    const double machine_kv = g.machine ? g.machine->V_kv : g.machine_classical->V_kv;
+    const double kv_ratio = machine_kv / setup.bus_v_kv;
     if (setup.bus_v_kv > 0 && !(kv_ratio >= 0.5 && kv_ratio <= 2.0))
-      bad(g, "machine.V_kv",
+      bad(g, g.machine ? "machine.V_kv" : "machine_classical.V_kv",
           fmt::format("the machine is rated {} kV but its bus '{}' is at {} kV (ratio {:.3g}, allowed 0.5 to "
                       "2): give the bus its real level or connect the machine through a transformer",
-                      g.machine->V_kv, g.bus, setup.bus_v_kv, kv_ratio));
+                      machine_kv, g.bus, setup.bus_v_kv, kv_ratio));
     setup.formulation = machines::Formulation::Phasor;
     setup.v_terminal = pf.v[b];
     setup.s_terminal = {pg.p_mw / net.s_base_mva, pg.q_mvar / net.s_base_mva};
-    sys.add(checked(g, "machine", [&] { return std::make_unique<machines::SyncMachine>(g.id, *g.machine, setup); }));
+    if (g.machine_classical) {
+      const machines::ClassicalMachineSetup cs{.bus = setup.bus, .s_system_mva = setup.s_system_mva,
+                                               .f_hz = setup.f_hz, .bus_v_kv = setup.bus_v_kv,
+                                               .v_terminal = setup.v_terminal, .s_terminal = setup.s_terminal};
+      sys.add(checked(g, "machine_classical",
+                      [&] { return std::make_unique<machines::ClassicalMachine>(g.id, *g.machine_classical, cs); }));
+    } else {
+      sys.add(checked(g, "machine", [&] { return std::make_unique<machines::SyncMachine>(g.id, *g.machine, setup); }));
+    }
 
     const std::string efd = "gen." + g.id + ".efd", pm = "gen." + g.id + ".pm";
-    if (g.exciter_st1a) {
+    if (g.machine_classical) {
+      // Constant E': no field-voltage port, and no excitation control to step.
+    } else if (g.exciter_st1a) {
       machines::ST1APorts ports;
       if (auto it = vs_inputs.find(g.id); it != vs_inputs.end()) ports.vs = it->second;
       if (setup.bus_v_kv > 0) ports.vt_scale = setup.bus_v_kv / g.machine->V_kv;

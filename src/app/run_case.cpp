@@ -221,7 +221,7 @@ int validate_job(const JobOptions& o) {
   }
   // A network without machine models is a power-flow case: check what `powerflow` needs.
   const bool dynamic = std::all_of(spec->generators.begin(), spec->generators.end(),
-                                   [](const io::GeneratorSpec& g) { return g.machine.has_value(); });
+                                   [](const io::GeneratorSpec& g) { return g.machine || g.machine_classical; });
   if (!dynamic) {
     return case_errors(o.case_path, [&] {
       const auto net = grid::build_network(*spec);

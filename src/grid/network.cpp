@@ -213,6 +213,14 @@ Network build_network(const io::CaseSpec& spec) {
     net.generators.push_back({g.id, bus_of(g.bus, g.where), g.p_mw / s_base, g.v_pu, g.slack,
                               g.angle_deg * kDegToRad, g.q_min_mvar / s_base,
                               g.q_max_mvar / s_base, std::nullopt, std::nullopt});
+    if (g.machine && g.machine_classical)
+      fail(g.where, fmt::format("generator '{}': give one machine model, machine or machine_classical, not both", g.id));
+    if (g.machine_classical) {
+      // As below; the classical machine has no zero-sequence path (ungrounded neutral).
+      const auto& m = *g.machine_classical;
+      const double kv = m.V_kv / net.buses[net.generators.back().bus].v_base_kv;
+      net.generators.back().z2 = cplx{m.Ra_pu, m.x2()} * (kv * kv * s_base / m.S_mva);
+    }
     if (g.machine) {
       // Machine base to system base as the machine model does it: z_sys = z (S_sys/S_m) (V_m/V_bus)².
       const auto& m = *g.machine;

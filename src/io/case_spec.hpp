@@ -10,6 +10,7 @@
 #include "control/controller_spec.hpp"
 #include "control/third_order_plant_spec.hpp"
 #include "io/fields.hpp"
+#include "machines/classical_machine_params.hpp"
 #include "machines/exciter_st1a_params.hpp"
 #include "machines/governor_hydro_params.hpp"
 #include "machines/governor_steam_params.hpp"
@@ -198,6 +199,7 @@ struct GeneratorSpec {
   // Dynamics. No exciter: constant field voltage (manual excitation); no governor: constant
   // mechanical power.
   std::optional<machines::SyncMachineParams> machine;
+  std::optional<machines::ClassicalMachineParams> machine_classical;  // exclusive with machine
   std::optional<machines::ST1AParams> exciter_st1a;
   std::optional<machines::SteamGovParams> governor_steam;
   std::optional<machines::HygovParams> governor_hydro;
@@ -212,7 +214,8 @@ struct GeneratorSpec {
     v.num("angle_deg", angle_deg, {.def = 0.0, .min = -360, .max = 360, .doc = "slack voltage angle"});
     v.num("q_min_mvar", q_min_mvar, {.def = -1e9, .doc = "reactive lower limit (power flow)"});
     v.num("q_max_mvar", q_max_mvar, {.def = 1e9, .doc = "reactive upper limit (power flow)"});
-    v.optional("machine", machine, "7th-order synchronous machine (needed for dynamic runs)");
+    v.optional("machine", machine, "7th-order synchronous machine (needed for dynamic runs, or machine_classical)");
+    v.optional("machine_classical", machine_classical, "classical machine: constant E' behind X'd with the swing equation (exclusive with machine; no exciter)");
     v.optional("exciter_st1a", exciter_st1a, "IEEE ST1A exciter; absent = constant field voltage");
     v.optional("governor_steam", governor_steam, "GE mechanical-hydraulic governor + IEEE type 2 reheat turbine");
     v.optional("governor_hydro", governor_hydro, "HYGOV hydro governor and turbine; absent = constant Pm");

@@ -1,0 +1,73 @@
+#include "machines/classical_machine.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "grid/phasor_bus.hpp"  // bus_vr / bus_vi (header-only)
+
+namespace tcsim::machines {
+
+using cplx = std::complex<double>;
+using engine::VarType;
+
+ClassicalMachine::ClassicalMachine(std::string id, const ClassicalMachineParams& params,
+                                   const ClassicalMachineSetup& setup)
+    : Block(std::move(id)), p_(params), setup_(setup) {
+  const std::string who = "gen." + this->id() + ": ";
+  if (setup.s_system_mva <= 0) throw std::invalid_argument(who + "system MVA base must be > 0");
+  if (p_.S_mva <= 0 || p_.V_kv <= 0 || p_.H_s <= 0 || p_.Xd_p_pu <= 0)
+    throw std::invalid_argument(who + "S_mva, V_kv, H_s and Xd_p_pu must be > 0");
+  k_v_ = setup.bus_v_kv > 0 ? p_.V_kv / setup.bus_v_kv : 1.0;
+  k_i_ = (p_.S_mva / setup.s_system_mva) / k_v_;
+  wb_ = 2 * M_PI * setup.f_hz;
+  const cplx y = 1.0 / cplx(p_.Ra_pu, p_.Xd_p_pu);
+  g_ = y.real();
+  b_ = y.imag();
+}
+
+void ClassicalMachine::declare(engine::Layout& l) {
+  declare_own(l, {{"delta", VarType::Differential}, {"omega", VarType::Differential}});
+}
+
+void ClassicalMachine::connect(const engine::Layout& l) {
+  var_[pm] = l.require(name() + ".pm", name());
+  var_[vr] = l.require(grid::bus_vr(setup_.bus), name());
+  var_[vi] = l.require(grid::bus_vi(setup_.bus), name());
+  eq_[bus_re] = var_[vr];
+  eq_[bus_im] = var_[vi];
+}
+
+void ClassicalMachine::initialise(double* y, double* yp) {
+  const cplx v = setup_.v_terminal / k_v_;
+  const cplx s = setup_.s_terminal * (setup_.s_system_mva / p_.S_mva);
+  const cplx i = std::conj(s / v);
+  const cplx e = v + cplx(p_.Ra_pu, p_.Xd_p_pu) * i;
+  e_mag_ = std::abs(e);
+  delta0_ = std::arg(e);
+  pm0_ = (e * std::conj(i)).real();
+  y[var_[delta]] = delta0_;
+  y[var_[omega]] = 1.0;
+  yp[var_[delta]] = 0.0;
+  yp[var_[omega]] = 0.0;
+  y[var_[pm]] = pm0_;
+}
+
+void ClassicalMachine::signal_names(std::vector<std::string>& names) const {
+  for (const char* q : {".delta_deg", ".omega_pu", ".p_mw", ".q_mvar", ".pe_pu", ".vt_pu"}) names.push_back(name() + q);
+}
+
+void ClassicalMachine::signals(double, const double* y, const double*, double* out) const {
+  const double d = y[var_[delta]];
+  const cplx e = std::polar(e_mag_, d);
+  const cplx v(y[var_[vr]], y[var_[vi]]);  // system base
+  const cplx i_m = (e - v / k_v_) * cplx(g_, b_);
+  const cplx s = v * std::conj(i_m * k_i_) * setup_.s_system_mva;
+  out[0] = d * 180.0 / M_PI;
+  out[1] = y[var_[omega]];
+  out[2] = s.real();
+  out[3] = s.imag();
+  out[4] = (e * std::conj(i_m)).real();
+  out[5] = std::abs(v) / k_v_;
+}
+
+}  // namespace tcsim::machines
