@@ -68,7 +68,7 @@ buses:                       # nominal kV [P]; area as in the header
 # Lengths: not known to us ([J]'s tables); see each line. Nominal pi sections.
 lines:
   - {id: L1_2, from: "1", to: "2", length_km: 160, r_pu_per_km: 9.4518e-5, x_pu_per_km: 9.2250e-4, b_pu_per_km: 1.7833e-3}
-  - {id: L1_6, from: "1", to: "6", length_km: 250, r_pu_per_km: 9.4518e-5, x_pu_per_km: 9.2250e-4, b_pu_per_km: 1.7833e-3}
+  - {id: L1_6, from: "1", to: "6", length_km: 200, r_pu_per_km: 9.4518e-5, x_pu_per_km: 9.2250e-4, b_pu_per_km: 1.7833e-3}
   - {id: L2_5, from: "2", to: "5", length_km: 300, r_pu_per_km: 9.4518e-5, x_pu_per_km: 9.2250e-4, b_pu_per_km: 1.7833e-3}
   # Line 4-5 must be longer than 100 km: [R] Table IV case C faults it 100 km from bus 4.
   - {id: L4_5, from: "4", to: "5", length_km: 300, r_pu_per_km: 9.4518e-5, x_pu_per_km: 9.2250e-4, b_pu_per_km: 1.7833e-3}
@@ -97,7 +97,7 @@ transformers:
   - {id: T9_1,  from: "9",  to: "1",  s_mva: 1000, x_pu: 0.15, from_winding: d,  to_winding: yn}
   - {id: T2_10, from: "2",  to: "10", s_mva: 650,  x_pu: 0.15, from_winding: yn, to_winding: d}
   - {id: T3_11, from: "3",  to: "11", s_mva: 300,  x_pu: 0.20, from_winding: yn, to_winding: d}
-  - {id: T6_12, from: "6",  to: "12", s_mva: 500,  x_pu: 0.15, from_winding: yn, to_winding: d}
+  - {id: T6_12, from: "6",  to: "12", s_mva: 600,  x_pu: 0.15, from_winding: yn, to_winding: d}
   - {id: T1_7,  from: "1",  to: "7",  s_mva: 1000, x_pu: 0.10}
   - {id: T8_3,  from: "8",  to: "3",  s_mva: 1000, x_pu: 0.10}
   - {id: T3_4,  from: "3",  to: "4",  s_mva: 500,  x_pu: 0.10}   # [P] ckt 2
@@ -173,7 +173,7 @@ generators:
     bus: "12"
     p_mw: 474          # [P]
     v_pu: 1.0
-    machine: {S_mva: 500, V_kv: 13.8, H_s: 6.175, D_pu: 0, Ra_pu: 0.0025,
+    machine: {S_mva: 600, V_kv: 13.8, H_s: 6.175, D_pu: 0, Ra_pu: 0.0025,
               Xd_pu: 1.8, Xq_pu: 1.7, Xl_pu: 0.2, Xd_p_pu: 0.3, Xq_p_pu: 0.55,
               Xd_pp_pu: 0.25, Xq_pp_pu: 0.25, Td0_p_s: 8.0, Tq0_p_s: 0.4,
               Td0_pp_s: 0.03, Tq0_pp_s: 0.05, Asat: 0}
