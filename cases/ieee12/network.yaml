@@ -32,7 +32,20 @@
 #   area 3 (load centre): buses 4, 5, 6, 12 - G4, joined to area 1 by 1-6 and 2-5 (230 kV) and
 #   to area 2 by the two 345/230 kV transformers 3-4.
 #
-# Electromechanical modes of this file (tcsim eig) beside [R] §V-B: see the note at the end.
+# Electromechanical modes of this file (tcsim eig; 4 machines, so 3 rotor modes) beside [R] §V-B:
+#   [R] (no mode shapes given)   reconstruction (sigma 1/s, f Hz, zeta %)     led by (speed)
+#   1.12 Hz  3.30 %              -0.3373  1.1195 Hz  4.79 %                    G3 (area 2) against the rest
+#   0.85 Hz  1.07 %              -0.0855  0.8591 Hz  1.58 %                    G2 against G1 (area 1)
+#   0.75 Hz  7.17 %              -0.0775  0.7480 Hz  1.65 %                    G4 (area 3) against G1
+# Frequencies within 1 %; the 0.75 Hz mode is far less damped than [R]'s 7.17 % (no data [R]
+# leaves open moved it much: it is G4's own mode, damped by its rotor windings and ST1A).
+# How they were placed (tcsim eig sweeps, each change one physically plausible value):
+#   line 1-2 100 -> 160 km moves the G2 mode 0.96 -> 0.86 Hz; G3 H 3.5 -> 4.0 s (the top of
+#   Kundur's 2-4 s hydro range) and its step-up 0.15 -> 0.20 pu (the top of the usual 0.10-0.20)
+#   move the G3 mode 1.23 -> 1.12 Hz; line 1-6 300 -> 200 km with G4 at 600 MVA gives 0.75 Hz.
+#   G4 at 500 MVA (474 MW, 95 % of rating) loses synchronism in case B (200 ms bolted fault at
+#   its high-voltage bus 6); at 600 MVA (0.79 of rating, the 0.85 power factor rating of a
+#   thermal unit rounded up) case B rides through with a first swing of ~130° against G1.
 #
 # This file is the base case of A, B and C (Table IV), no disturbance: run alone it holds flat.
 name: ieee12
@@ -198,8 +211,13 @@ controllers:
     actuator: tcsc.*.dkb
     # [R] gives lead-lag data only for the three-area system (its Appendix, simplex-optimised for
     # that system's case A: Tw 1 s, T1 = T3 = 0.17072 s, T2 = T4 = 3.2925 s, K 0.057) and says the
-    # 12-bus lead-lag was tuned for disturbance B. Ours: the three-area values as a start (to be retuned for case B).
-    lead_lag: {K: 0.057, Tw_s: 1.0, T1_s: 0.17072, T2_s: 3.2925, T3_s: 0.17072, T4_s: 3.2925,
+    # 12-bus lead-lag was tuned for disturbance B. Ours, tuned for case B by a coarse search
+    # (tcsim run B.yaml over K in {±0.01 ... 0.1} and T1/T2 in {0.1/0.1, 0.17/3.29, 0.3/0.1,
+    # 0.5/0.05}, the RMS of the 7-8 flow's oscillation over 4-10 s as the measure): Tw 1 s,
+    # T1 = T3 = 0.5 s, T2 = T4 = 0.05 s, K 0.05 (RMS 40.6 MW against 43.3 MW uncontrolled; the
+    # paper's three-area values give 43.7 MW). The module's authority is small here: 22 Ω of a
+    # 147 Ω line, ±0.5 dkB = ±6.3 Ω, so no setting does much better.
+    lead_lag: {K: 0.05, Tw_s: 1.0, T1_s: 0.5, T2_s: 0.05, T3_s: 0.5, T4_s: 0.05,
                u_min: -0.5, u_max: 0.5}
     # As the three-area case ([R] §II, §V-A): 10 Hz sampling, na = nb = 3, nc = 2, nd = 1,
     # constrained extended RLS (beta0 = 0.10), pole shift with minimum-variance alpha, PRBS dither,
