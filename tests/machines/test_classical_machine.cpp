@@ -93,7 +93,7 @@ TEST(ClassicalMachine, ResidualZeroAfterInitialisation) {
     const auto& names = m.sys.signal_names();
     std::vector<double> out(names.size());
     m.sys.signals(0, y.data(), yp.data(), out.data());
-    auto sig = [&](const std::string& s) {
+    auto sig = [&](const std::string& s) -> double {
       for (size_t k = 0; k < names.size(); ++k)
         if (names[k] == s) return out[k];
       ADD_FAILURE() << s;
