@@ -123,7 +123,7 @@ shunts:
 # centre ([R] §V-B): 2 (area 1), 3 (area 2), 4, 5, 6 (area 3); sized so that with the scheduled
 # G2, G3, G4 the slack G1 gives about [P]'s 68.31 MW (1359 MW in all).
 # Dynamics: P constant current, Q constant impedance (Kundur's choice in Example 12.6 [K]).
-# Q = 0.2 P (power factor 0.98): with 0.9 (Q = 0.484 P) buses 3, 4, 5, 8 fall to 0.88-0.91 pu and
+# Q = 0.2 P (power factor 0.98): in a first trial with 0.9 (Q = 0.484 P) buses 3, 4, 5, 8 fall to 0.88-0.91 pu and
 # G3 runs at 226 Mvar on 300 MVA. Resulting profile (tcsim powerflow) against [P]'s screenshot,
 # buses 1-8: 1.009/0.995, 0.989/0.989, 0.974/1.058, 0.972/1.110, 1.026/1.114, 0.985/0.994,
 # 1.018/1.063, 0.980/1.081 pu; slack G1 70.1 MW against [P]'s 68.31. Buses 1, 2, 6 agree within
