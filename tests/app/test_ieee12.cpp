@@ -121,3 +121,24 @@ INSTANTIATE_TEST_SUITE_P(
                       Ieee12Case{"B.yaml", "none"}, Ieee12Case{"B.yaml", "lead_lag"}, Ieee12Case{"B.yaml", "pole_shift"},
                       Ieee12Case{"C.yaml", "none"}, Ieee12Case{"C.yaml", "lead_lag"}, Ieee12Case{"C.yaml", "pole_shift"}),
     [](const auto& info) { return std::string(1, info.param.file[0]) + "_" + info.param.controller; });
+
+// The classical machine's sub-block: exclusive with `machine`, and it takes no exciter (its EMF
+// is constant); both are input errors that name the generator.
+TEST(Ieee12, ClassicalMachineBlockIsCheckedAgainstItsNeighbours) {
+  const std::string st1a = "generators.G1.exciter_st1a={KA: 50, TR_s: 0.01, TC_s: 1, TB_s: 10, VRmax_pu: 9, VRmin_pu: -9}";
+  try {
+    app::build_model(io::load_case(case_path("network.yaml"), {st1a}));
+    ADD_FAILURE() << "an exciter on a classical machine was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("takes no exciter"), std::string::npos) << e.what();
+  }
+  const std::string both =
+      "generators.G1.machine={S_mva: 900, V_kv: 15.5, H_s: 6.5, Xd_pu: 1.8, Xq_pu: 1.7, Xl_pu: 0.2, Xd_p_pu: 0.3,"
+      " Xq_p_pu: 0.55, Xd_pp_pu: 0.25, Xq_pp_pu: 0.25, Td0_p_s: 8.0, Tq0_p_s: 0.4, Td0_pp_s: 0.03, Tq0_pp_s: 0.05}";
+  try {
+    app::build_model(io::load_case(case_path("network.yaml"), {both}));
+    ADD_FAILURE() << "machine and machine_classical together were accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("machine or machine_classical, not both"), std::string::npos) << e.what();
+  }
+}
