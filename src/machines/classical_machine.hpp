@@ -1,7 +1,7 @@
 // Classical synchronous-machine model: a constant EMF E' behind the transient reactance X'_d
 // (and R_a), with the swing equation (Kundur, Power System Stability and Control, 1994, §5.1,
-// the classical model, and §12.3, the classical-model SMIB system of its Example 12.2, whose
-// natural frequency ω_n = sqrt(ω_s K_s / 2H) the unit test checks). Per unit on the machine
+// the classical model, and §12.3, the single machine on an infinite bus with the classical
+// model, whose natural frequency ω_n = sqrt(ω_s K_s / 2H) the unit test checks). Per unit on the machine
 // base, time in seconds.
 //
 // Variables (kind "gen", so gen.<id>.<name>, the same names as SyncMachine so that recorders,
