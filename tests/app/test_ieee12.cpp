@@ -10,9 +10,11 @@
 #include "app/model_builder.hpp"
 #include "app/recorder.hpp"
 #include "engine/simulator.hpp"
+#include "flat_run.hpp"
 #include "io/case_loader.hpp"
 
 using namespace tcsim;
+using namespace tcsim::test;
 
 namespace {
 
@@ -47,22 +49,7 @@ TEST(Ieee12, PowerFlowMeetsTheDispatch) {
 
 TEST(Ieee12, UndisturbedHoldsFlatFor10s) {
   const auto spec = io::load_case(case_path("network.yaml"));
-  auto m = app::build_model(spec);
-  app::Recorder rec(*m.system, {"gen.*.delta_deg", "gen.*.omega_pu", "line.L7_8.p_mw", "tcsc.*.kb", "bus.*.v_pu"});
-  engine::Simulator sim(*m.system, {.rtol = spec.simulation.rtol, .atol = spec.simulation.atol, .record_dt = 0.05});
-  const auto res = sim.run(0.0, 10.0, m.y0, m.yp0, rec.observer());
-  ASSERT_TRUE(res.ok) << res.message;
-  const auto ts = rec.series();
-  EXPECT_DOUBLE_EQ(ts.t.back(), 10.0);
-  for (size_t j = 0; j < ts.names.size(); ++j) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& row : ts.rows) lo = std::min(lo, row[j]), hi = std::max(hi, row[j]);
-    const std::string& n = ts.names[j];
-    const double tol = n.find("delta") != std::string::npos ? 0.01   // deg
-                       : n.find("p_mw") != std::string::npos ? 0.01  // MW
-                                                              : 1e-6;  // pu
-    EXPECT_LT(hi - lo, tol) << n;
-  }
+  expect_holds_flat(spec, {"gen.*.delta_deg", "gen.*.omega_pu", "line.L7_8.p_mw", "tcsc.*.kb", "bus.*.v_pu"}, 10.0);
 }
 
 // Table IV's disturbances with each controller on the TCSC run 10 s ([R] §V-B); the controller

@@ -13,6 +13,7 @@
 #include "app/model_builder.hpp"
 #include "app/recorder.hpp"
 #include "engine/simulator.hpp"
+#include "flat_run.hpp"
 #include "io/case_loader.hpp"
 
 using namespace tcsim;
@@ -84,24 +85,8 @@ INSTANTIATE_TEST_SUITE_P(Cases, ThreeAreaPowerFlow,
 
 TEST(ThreeArea, UndisturbedHoldsFlatFor20s) {
   const auto spec = io::load_case(case_path("network.yaml"));
-  auto m = app::build_model(spec);
-  app::Recorder rec(*m.system, {"gen.*.delta_deg", "gen.*.omega_pu", "line.L7_9a.p_mw",
-                                "line.L7_9b.p_mw", "line.L14_7.p_mw", "bus.*.v_pu"});
-  engine::Simulator sim(*m.system, {.rtol = spec.simulation.rtol, .atol = spec.simulation.atol,
-                                    .record_dt = 0.05});
-  const auto res = sim.run(0.0, 20.0, m.y0, m.yp0, rec.observer());
-  ASSERT_TRUE(res.ok) << res.message;
-  const auto ts = rec.series();
-  EXPECT_DOUBLE_EQ(ts.t.back(), 20.0);
-  for (size_t j = 0; j < ts.names.size(); ++j) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& row : ts.rows) lo = std::min(lo, row[j]), hi = std::max(hi, row[j]);
-    const std::string& n = ts.names[j];
-    const double tol = n.find("delta") != std::string::npos ? 0.01   // deg
-                       : n.find("p_mw") != std::string::npos ? 0.01  // MW
-                                                              : 1e-6;  // pu
-    EXPECT_LT(hi - lo, tol) << n;
-  }
+  expect_holds_flat(spec, {"gen.*.delta_deg", "gen.*.omega_pu", "line.L7_9a.p_mw",
+                                "line.L7_9b.p_mw", "line.L14_7.p_mw", "bus.*.v_pu"}, 20.0);
 }
 
 // Paper Table I: three local modes 1.06-1.22 Hz, inter-area mode 1 at 0.78 Hz and mode 2 at
