@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include "engine/held_value.hpp"
+#include "test_exciter_governor_util.hpp"
 #include "engine/jacobian_check.hpp"
 #include "engine/simulator.hpp"
 #include "grid/phasor_bus.hpp"
@@ -61,24 +62,7 @@ struct Smib {
 
 // Eigenvalues of the linearised DAE with the algebraic variables eliminated.
 Eigen::VectorXcd modes(engine::System& sys) {
-  std::vector<double> y, yp;
-  sys.initialise(y, yp);
-  const int n = sys.size();
-  const auto A = engine::dense_jacobian(sys, 0, y, yp, 1.0, 0.0);
-  const auto E = engine::dense_jacobian(sys, 0, y, yp, 0.0, 1.0);
-  const auto id = sys.id_vector();
-  std::vector<int> xs, zs;
-  for (int k = 0; k < n; ++k) (id[k] > 0 ? xs : zs).push_back(k);
-  auto block = [&](const std::vector<double>& M, const std::vector<int>& r, const std::vector<int>& c) {
-    Eigen::MatrixXd B(r.size(), c.size());
-    for (size_t i = 0; i < r.size(); ++i)
-      for (size_t j = 0; j < c.size(); ++j) B(i, j) = M[static_cast<size_t>(r[i]) * n + c[j]];
-    return B;
-  };
-  const Eigen::MatrixXd Axx = block(A, xs, xs), Axz = block(A, xs, zs), Azx = block(A, zs, xs),
-                        Azz = block(A, zs, zs), Exx = block(E, xs, xs);
-  const Eigen::MatrixXd J = -Exx.lu().solve(Axx - Axz * Azz.lu().solve(Azx));
-  return J.eigenvalues();
+  return machines::testing::reduced_eigenvalues(sys);
 }
 
 }  // namespace

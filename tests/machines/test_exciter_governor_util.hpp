@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "engine/block.hpp"
 #include "engine/jacobian_check.hpp"
 #include "engine/schedule.hpp"
@@ -15,6 +17,29 @@
 namespace tcsim::machines::testing {
 
 using namespace tcsim::engine;
+
+// Eigenvalues of the linearised DAE E y' + A y = 0 at the system's initial point (E = dF/dy',
+// A = dF/dy), reduced to the differential variables by eliminating the algebraic ones.
+inline Eigen::VectorXcd reduced_eigenvalues(System& sys) {
+  std::vector<double> y, yp;
+  sys.initialise(y, yp);
+  const int n = sys.size();
+  const auto A = dense_jacobian(sys, 0, y, yp, 1.0, 0.0);
+  const auto E = dense_jacobian(sys, 0, y, yp, 0.0, 1.0);
+  const auto id = sys.id_vector();
+  std::vector<int> xs, zs;
+  for (int k = 0; k < n; ++k) (id[k] > 0 ? xs : zs).push_back(k);
+  auto block = [&](const std::vector<double>& M, const std::vector<int>& r, const std::vector<int>& c) {
+    Eigen::MatrixXd B(r.size(), c.size());
+    for (size_t i = 0; i < r.size(); ++i)
+      for (size_t j = 0; j < c.size(); ++j) B(i, j) = M[static_cast<size_t>(r[i]) * n + c[j]];
+    return B;
+  };
+  const Eigen::MatrixXd Axx = block(A, xs, xs), Axz = block(A, xs, zs), Azx = block(A, zs, xs),
+                        Azz = block(A, zs, zs), Exx = block(E, xs, xs);
+  const Eigen::MatrixXd J = -Exx.lu().solve(Axx - Axz * Azz.lu().solve(Azx));
+  return J.eigenvalues();
+}
 
 // Owns a variable (e.g. bus.B1.vr, gen.G1.omega) that follows v0 plus timed steps, exactly:
 // the steps are timed events, not ramps. Initialises first, like the bus/machine it stands for.

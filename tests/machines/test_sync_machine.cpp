@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 
 #include "engine/held_value.hpp"
+#include "test_exciter_governor_util.hpp"
 #include "engine/jacobian_check.hpp"
 #include "engine/simulator.hpp"
 #include "grid/phasor_bus.hpp"
@@ -105,24 +106,7 @@ engine::RunResult run(engine::System& sys, double t_end, Trace& tr, engine::Solv
 // Frequency (Hz) of the complex eigenvalue pair between 0.3 and 3 Hz of the linearised DAE at its
 // initial point: E ẏ + A y = 0 with E = dF/dy', A = dF/dy, reduced to the differential variables.
 double electromechanical_mode_hz(engine::System& sys) {
-  std::vector<double> y, yp;
-  sys.initialise(y, yp);
-  const int n = sys.size();
-  const auto A = engine::dense_jacobian(sys, 0, y, yp, 1.0, 0.0);
-  const auto E = engine::dense_jacobian(sys, 0, y, yp, 0.0, 1.0);
-  const auto id = sys.id_vector();
-  std::vector<int> xs, zs;
-  for (int k = 0; k < n; ++k) (id[k] > 0 ? xs : zs).push_back(k);
-  auto block = [&](const std::vector<double>& M, const std::vector<int>& r, const std::vector<int>& c) {
-    Eigen::MatrixXd B(r.size(), c.size());
-    for (size_t i = 0; i < r.size(); ++i)
-      for (size_t j = 0; j < c.size(); ++j) B(i, j) = M[static_cast<size_t>(r[i]) * n + c[j]];
-    return B;
-  };
-  const Eigen::MatrixXd Axx = block(A, xs, xs), Axz = block(A, xs, zs), Azx = block(A, zs, xs),
-                        Azz = block(A, zs, zs), Exx = block(E, xs, xs);
-  const Eigen::MatrixXd J = -Exx.lu().solve(Axx - Axz * Azz.lu().solve(Azx));
-  const Eigen::VectorXcd lam = J.eigenvalues();
+  const Eigen::VectorXcd lam = machines::testing::reduced_eigenvalues(sys);
   double f = -1;
   for (const auto& l : lam)
     if (l.imag() > 2 * M_PI * 0.3 && l.imag() < 2 * M_PI * 3) f = l.imag() / (2 * M_PI);
