@@ -5,14 +5,11 @@
 #include <string>
 
 #include "io/fields.hpp"
+#include "machines/machine_rating_params.hpp"
 
 namespace tcsim::machines {
 
-struct ClassicalMachineParams {
-  double S_mva = 900;   // machine MVA base
-  double V_kv = 20;     // machine voltage base (rated line-line kV)
-  double H_s = 6.5;     // inertia constant, MW s / MVA on S_mva
-  double D_pu = 0;      // damping, pu torque / pu speed deviation
+struct ClassicalMachineParams : MachineRatingParams {
   double Xd_p_pu = 0.3; // transient reactance X'_d
   double Ra_pu = 0;     // armature resistance
   // Negative-sequence reactance for unbalanced faults (default X'_d: the classical model has no
@@ -23,10 +20,7 @@ struct ClassicalMachineParams {
 
   template <class V>
   void fields(V& v) {
-    v.num("S_mva", S_mva, {.min = 0, .min_open = true, .doc = "machine MVA base (rating)"});
-    v.num("V_kv", V_kv, {.min = 0, .min_open = true, .doc = "rated line-line voltage, machine voltage base"});
-    v.num("H_s", H_s, {.min = 0, .min_open = true, .doc = "inertia constant, MW s/MVA on S_mva"});
-    v.num("D_pu", D_pu, {.def = 0.0, .min = 0, .doc = "damping, pu torque per pu speed deviation"});
+    MachineRatingParams::fields(v);
     v.num("Xd_p_pu", Xd_p_pu, {.min = 0, .min_open = true, .doc = "transient reactance X'd (E' sits behind it)"});
     v.num("Ra_pu", Ra_pu, {.def = 0.0, .min = 0, .doc = "armature resistance"});
     v.num("X2_pu", X2_pu, {.def = 0.0, .min = 0, .doc = "negative-sequence reactance for unbalanced faults (0 = X'd)"});

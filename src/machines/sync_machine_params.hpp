@@ -23,15 +23,12 @@
 #include <string>
 
 #include "io/fields.hpp"
+#include "machines/machine_rating_params.hpp"
 
 namespace tcsim::machines {
 
 // Data for one machine, in the units its keys name. Reactances = inductances in per unit.
-struct SyncMachineParams {
-  double S_mva = 900;    // machine MVA base (rating)
-  double V_kv = 20;      // rated line-line voltage = machine voltage base
-  double H_s = 6.5;      // inertia constant, MW s / MVA (machine base)
-  double D_pu = 0;       // damping torque, pu torque / pu speed deviation (machine base)
+struct SyncMachineParams : MachineRatingParams {
   double Ra_pu = 0.0025;
   double Xd_pu = 1.8, Xq_pu = 1.7, Xl_pu = 0.2;
   double Xd_p_pu = 0.3, Xq_p_pu = 0.55;    // transient  X'_d, X'_q
@@ -70,10 +67,7 @@ struct SyncMachineParams {
 
   template <class V>
   void fields(V& v) {
-    v.num("S_mva", S_mva, {.min = 0, .min_open = true, .doc = "machine MVA base (rating)"});
-    v.num("V_kv", V_kv, {.min = 0, .min_open = true, .doc = "rated line-line voltage, machine voltage base"});
-    v.num("H_s", H_s, {.min = 0, .min_open = true, .doc = "inertia constant, MW s/MVA on S_mva"});
-    v.num("D_pu", D_pu, {.def = 0.0, .min = 0, .doc = "damping, pu torque per pu speed deviation"});
+    MachineRatingParams::fields(v);
     v.num("Ra_pu", Ra_pu, {.def = 0.0, .min = 0, .doc = "armature resistance"});
     v.num("Xd_pu", Xd_pu, {.min = 0, .min_open = true, .doc = "d-axis synchronous reactance"});
     v.num("Xq_pu", Xq_pu, {.min = 0, .min_open = true, .doc = "q-axis synchronous reactance"});

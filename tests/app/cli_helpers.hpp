@@ -3,11 +3,16 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/timeseries.hpp"
 
 namespace tcsim::test {
 
@@ -37,6 +42,21 @@ inline CliResult run_cli(const std::string& args) {
   r.out = slurp(o);
   r.err = slurp(e);
   return r;
+}
+
+// Value of `signal` in the row recorded at t. The recorder writes an event instant twice, before
+// and after the jump: `after` picks the second.
+inline double value_at(const io::TimeSeries& ts, double t, const std::string& signal, bool after = true) {
+  const int j = ts.column(signal);
+  EXPECT_GE(j, 0) << signal;
+  int found = -1;
+  for (size_t k = 0; k < ts.t.size(); ++k)
+    if (std::fabs(ts.t[k] - t) < 1e-9) {
+      found = static_cast<int>(k);
+      if (!after) break;
+    }
+  EXPECT_GE(found, 0) << "no row at t = " << t;
+  return found >= 0 && j >= 0 ? ts.rows[found][j] : NAN;
 }
 
 inline std::string fresh_dir(const std::string& name) {

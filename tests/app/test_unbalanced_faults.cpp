@@ -85,16 +85,7 @@ struct Run {
   engine::RunResult result;
   app::Model model;
   double at(double t, const std::string& signal, bool after = true) const {
-    const int j = ts.column(signal);
-    EXPECT_GE(j, 0) << signal;
-    int found = -1;
-    for (size_t k = 0; k < ts.t.size(); ++k)
-      if (std::fabs(ts.t[k] - t) < 1e-9) {
-        found = static_cast<int>(k);
-        if (!after) break;
-      }
-    EXPECT_GE(found, 0) << "no row at t = " << t;
-    return found >= 0 && j >= 0 ? ts.rows[found][j] : NAN;
+    return test::value_at(ts, t, signal, after);
   }
 };
 
