@@ -185,8 +185,11 @@ Network build_network(const io::CaseSpec& spec) {
       fail(tc.where, fmt::format("TCSC '{}' joins buses of different nominal voltage ({} and {} kV)", tc.id, kv,
                                  net.buses[br.to].v_base_kv));
     const tcsc::TcscCircuit c = tc.circuit(spec.base.f_hz);
-    if (!(c.c_f > 0 && c.l_h > 0 && c.xc_ohm() > c.xl_ohm()))
-      fail(tc.where, fmt::format("TCSC '{}': X_C must exceed X_L (a capacitive vernier region)", tc.id));
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      fail(tc.where, fmt::format("TCSC '{}': {}", tc.id, e.what()));
+    }
     // Placed at its boost set-point: X = kB_ref X_C, capacitive.
     const double x_pu = tc.kb_ref * c.xc_ohm() / (kv * kv / s_base);
     br.y_series = 1.0 / cplx{0.0, -x_pu};

@@ -6,14 +6,6 @@
 
 namespace tcsim::tcsc {
 
-void TcscCircuit::validate() const {
-  if (!(c_f > 0) || !(l_h > 0) || !(f_hz > 0))
-    throw std::invalid_argument(fmt::format("C, L and f must be positive (C = {} F, L = {} H, f = {} Hz)", c_f, l_h, f_hz));
-  if (!(xc_ohm() > xl_ohm()))
-    throw std::invalid_argument(fmt::format(
-        "X_C = {:.4g} ohm must exceed X_L = {:.4g} ohm for a capacitive vernier region", xc_ohm(), xl_ohm()));
-}
-
 double TcscCircuit::beta_for_kb(double kb_target) const {
   if (!(kb_target >= 1.0))
     throw std::invalid_argument(fmt::format("boost factor {} is below 1 (thyristors blocked give 1)", kb_target));

@@ -24,7 +24,10 @@
 // Trans. Power Delivery 28(3), 2013, §IV).
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <stdexcept>
 
 namespace tcsim::tcsc {
 
@@ -64,8 +67,14 @@ struct TcscCircuit {
   double beta_for_kb(double kb) const;
 
   // Throws std::invalid_argument unless C, L, f are positive and X_C > X_L (lambda > 1: a
-  // capacitive vernier region exists).
-  void validate() const;
+  // capacitive vernier region exists). Inline: the network builder checks TCSC data with it.
+  void validate() const {
+    if (!(c_f > 0) || !(l_h > 0) || !(f_hz > 0))
+      throw std::invalid_argument(fmt::format("C, L and f must be positive (C = {} F, L = {} H, f = {} Hz)", c_f, l_h, f_hz));
+    if (!(xc_ohm() > xl_ohm()))
+      throw std::invalid_argument(fmt::format(
+          "X_C = {:.4g} ohm must exceed X_L = {:.4g} ohm for a capacitive vernier region", xc_ohm(), xl_ohm()));
+  }
 };
 
 }  // namespace tcsim::tcsc

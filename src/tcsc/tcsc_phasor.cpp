@@ -11,7 +11,7 @@ namespace tcsim::tcsc {
 
 TcscPhasor::TcscPhasor(const TcscSpec& spec, std::string from_bus, std::string to_bus, double f_hz,
                        double z_base_ohm, double s_base_mva, std::string dkb_var)
-    : Block(spec.id), spec_(spec), circuit_(spec.circuit(f_hz)), from_(std::move(from_bus)),
+    : Block(spec.id), circuit_(spec.circuit(f_hz)), from_(std::move(from_bus)),
       to_(std::move(to_bus)), dkb_var_(std::move(dkb_var)), z_base_(z_base_ohm), s_base_(s_base_mva) {
   circuit_.validate();
   const auto& p = spec.control;

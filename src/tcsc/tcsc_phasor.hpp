@@ -51,12 +51,10 @@ class TcscPhasor : public engine::Block<TcscPhasor, 8, 7> {
 
   const TcscCircuit& circuit() const { return circuit_; }
   const BoostControl& control() const { return ctl_; }
-  double alpha0() const { return ctl_.alpha0(); }
 
  private:
   double dkb_at(const double* y) const { return dkb_var_.empty() ? 0.0 : y[var_[DKB]]; }
 
-  TcscSpec spec_;
   TcscCircuit circuit_;
   BoostControl ctl_;
   std::string from_, to_, dkb_var_;
