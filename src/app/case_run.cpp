@@ -118,6 +118,7 @@ CaseRun simulate_plant(const io::CaseSpec& spec, const std::string& case_path) {
     for (int j : pick) row.push_back(full.rows[k][j]);
     run.series.add_row(full.t[k], std::move(row));
   }
+  run.rows = static_cast<long>(run.series.t.size());
   run.result.t_reached = full.t.empty() ? 0.0 : full.t.back();
   run.result.stats.steps = static_cast<long>(full.t.size());
   run.result.stats.time_events = static_cast<long>(full.t.size());
@@ -163,7 +164,7 @@ bool is_plant_case(const io::CaseSpec& spec, std::vector<std::string>& errors) {
 }
 
 CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
-                      const std::function<void(double)>& progress) {
+                      const std::function<void(double)>& progress, const std::string& stream_csv) {
   if (spec.plant) return simulate_plant(spec, case_path);
   CaseRun run;
   Model model;
@@ -177,6 +178,20 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
     run.errors.push_back(fmt::format("{}: {}", case_path, e.what()));
     run.code = kBadInput;
     return run;
+  }
+
+  std::unique_ptr<io::CsvStream> stream;
+  if (!stream_csv.empty()) {
+    try {
+      if (const fs::path dir = fs::path(stream_csv).parent_path(); !dir.empty()) fs::create_directories(dir);
+      stream = std::make_unique<io::CsvStream>(stream_csv, rec->series().names);
+    } catch (const std::exception& e) {
+      run.errors.push_back(fmt::format("writing results: {}", e.what()));
+      run.code = kInternalError;
+      return run;
+    }
+    rec->stream_to(stream.get());
+    run.streamed = true;
   }
 
   const auto& sim_spec = spec.simulation;
@@ -195,6 +210,16 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
   run.wall_s = seconds_since(start);
   run.integrated = true;
   run.series = rec->series();
+  run.rows = rec->rows();
+  if (stream) {
+    try {
+      stream->commit();  // a failed run keeps what it computed
+    } catch (const std::exception& e) {
+      run.errors.push_back(fmt::format("writing results: {}", e.what()));
+      run.code = kInternalError;
+      return run;
+    }
+  }
   if (!run.result.ok) {
     run.code = kSimulationFailed;
     run.errors.push_back(fmt::format("{}: simulation failed: {}", case_path, run.result.message));
@@ -230,12 +255,12 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       spec.simulation.t_end, simulated, wall_s, wall_s > 0 ? simulated / wall_s : 0.0, s.steps,
       s.residual_evals, s.jacobian_evals, s.nonlinear_iters, s.error_test_fails,
       s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits, run.series.names.size(),
-      run.series.t.size(), json_string(r.message));
+      run.rows, json_string(r.message));
 }
 
 void write_case_run(const io::CaseSpec& spec, const CaseRun& run, const std::string& dir) {
   fs::create_directories(dir);
-  io::write_csv(run.series, dir + "/timeseries.csv");
+  if (!run.streamed) io::write_csv(run.series, dir + "/timeseries.csv");
   io::write_file_atomic(dir + "/case.resolved.yaml", spec.resolved_yaml);
   io::write_file_atomic(dir + "/summary.json", summary_json(spec, run));
 }

@@ -60,9 +60,13 @@ engine::Observer Recorder::observer() {
   engine::Observer o;
   o.record = [this](double t, const double* y, const double* yp) {
     sys_.signals(t, y, yp, all_.data(), owners_);
-    std::vector<double> row(pick_.size());
-    for (size_t k = 0; k < pick_.size(); ++k) row[k] = all_[pick_[k]];
-    ts_.add_row(t, std::move(row));
+    row_.resize(pick_.size());
+    for (size_t k = 0; k < pick_.size(); ++k) row_[k] = all_[pick_[k]];
+    ++rows_;
+    if (stream_)
+      stream_->row(t, row_.data(), row_.size());
+    else
+      ts_.add_row(t, row_);
   };
   return o;
 }

@@ -252,16 +252,18 @@ int run_job(const JobOptions& o) {
   auto spec = load(o);
   if (!spec) return kBadInput;
   CaseRun run;
+  const std::string out = o.out_dir.empty() ? default_out_dir(*spec, o.case_path) : o.out_dir;
   {
+    // The rows stream to disk as they are computed (an EMT run records every 1e-4 s).
     Progress progress(0.0, spec->simulation.t_end, !o.quiet);
-    run = simulate_case(*spec, o.case_path, [&](double t) { progress.update(t); });
+    run = simulate_case(*spec, o.case_path, [&](double t) { progress.update(t); },
+                        (fs::path(out) / "timeseries.csv").string());
   }
   // Nothing to write when the case could not be built; a failed integration keeps its results.
   if (!run.integrated) {
     print_errors(run.errors);
     return run.code;
   }
-  const std::string out = o.out_dir.empty() ? default_out_dir(*spec, o.case_path) : o.out_dir;
   try {
     write_case_run(*spec, run, out);
   } catch (const std::exception& e) {
@@ -276,7 +278,7 @@ int run_job(const JobOptions& o) {
   if (!o.quiet) {
     if (run.plant)
       fmt::print("{}: discrete plant, {} samples, wall {:.3f} s -> {}\n", spec->name,
-                 run.series.t.size(), run.wall_s, out);
+                 run.rows, run.wall_s, out);
     else
       fmt::print(
           "{}: {} formulation, t_end = {} s, {} steps, wall {:.3f} s, {:.1f}x real time -> {}\n",

@@ -336,6 +336,10 @@ CaseSpec finish(YNode root, const std::string& name, const std::vector<std::stri
   Reader r(root, "", ctx);
   spec.fields(r);
   r.finish();
+  // record.dt's default depends on the formulation (case_spec.hpp kEmtRecordDt).
+  const YNode* rec = root.find("record");
+  if (spec.simulation.formulation == "emt" && !(rec && rec->is_map() && rec->find("dt")))
+    spec.record.dt = kEmtRecordDt;
   check_ids_and_refs(ctx, diag);
   // Case-level rules only make sense on a spec whose fields all read correctly.
   if (diag.empty()) check_case(spec, diag);

@@ -277,11 +277,17 @@ struct SimulationSpec {
   }
 };
 
+// Output sample interval when the case gives none: phasor runs resolve 0-5 Hz swings, EMT runs
+// the waveforms (1e-4 s: 167 samples per 60 Hz cycle, 200 per 50 Hz cycle, enough to see the
+// thyristor notches of a TCSC's capacitor voltage and to take its harmonics up to the 40th).
+inline constexpr double kPhasorRecordDt = 0.01, kEmtRecordDt = 1e-4;  // s
+
 struct RecordSpec {
-  double dt = 0.01;  // s
+  double dt = kPhasorRecordDt;  // s; the loader puts kEmtRecordDt here for an EMT case without one
   std::vector<std::string> signals;  // names or glob patterns; empty = the default set
   template <class V> void fields(V& v) {
-    v.num("dt", dt, {.def = 0.01, .min = 0, .min_open = true, .doc = "output sample interval, s"});
+    v.num("dt", dt, {.def = kPhasorRecordDt, .min = 0, .min_open = true,
+                     .doc = "output sample interval, s (when absent: 0.01 in phasor, 1e-4 in emt)"});
     v.textlist("signals", signals, "signal names or glob patterns (e.g. gen.*.delta_deg); empty = defaults");
   }
 };

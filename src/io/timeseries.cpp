@@ -1,5 +1,7 @@
 #include "io/timeseries.hpp"
 
+#include "io/csv_stream.hpp"
+
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -33,17 +35,8 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 void write_csv(const TimeSeries& ts, const std::string& path) {
   std::string s;
   s.reserve(32 * (ts.names.size() + 1) * (ts.t.size() + 1));
-  s += "t";
-  for (const auto& n : ts.names) {
-    s += ',';
-    s += n;
-  }
-  s += '\n';
-  for (size_t k = 0; k < ts.t.size(); ++k) {
-    s += fmt::format("{:.10g}", ts.t[k]);
-    for (double v : ts.rows[k]) s += fmt::format(",{:.10g}", v);
-    s += '\n';
-  }
+  CsvStream::append_header(s, ts.names);
+  for (size_t k = 0; k < ts.t.size(); ++k) CsvStream::append_row(s, ts.t[k], ts.rows[k].data(), ts.rows[k].size());
   write_file_atomic(path, s);
 }
 

@@ -1,10 +1,13 @@
 // End-to-end: the tcsim binary on real case files, checking outputs and exit codes.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
 #include "app/batch_spec.hpp"
+#include "app/case_run.hpp"
+#include "io/case_loader.hpp"
 #include "cli_helpers.hpp"
 #include "io/input_error.hpp"
 #include "io/timeseries.hpp"
@@ -137,6 +140,22 @@ TEST(Cli, SameCaseSameBits) {
   ASSERT_EQ(run_cli("run cases/kundur_two_area/fault_pss.yaml --quiet --out " + b).code, 0);
   EXPECT_EQ(slurp(a + "/timeseries.csv"), slurp(b + "/timeseries.csv"));
   EXPECT_EQ(slurp(a + "/case.resolved.yaml"), slurp(b + "/case.resolved.yaml"));
+}
+
+// `tcsim run` streams its rows to disk (io::CsvStream) as they are computed; the file is the
+// one the in-memory path writes, byte for byte, and a failed build leaves no file.
+TEST(Cli, StreamedRowsAreTheInMemoryRunsBytes) {
+  const std::string a = fresh_dir("stream_a"), b = fresh_dir("stream_b");
+  ASSERT_EQ(run_cli("run cases/kundur_two_area/fault.yaml --quiet --out " + a).code, 0);
+  const auto spec = tcsim::io::load_case("cases/kundur_two_area/fault.yaml");
+  const auto run = tcsim::app::simulate_case(spec, "fault.yaml");
+  ASSERT_EQ(run.code, 0);
+  EXPECT_FALSE(run.streamed);
+  fs::create_directories(b);
+  tcsim::io::write_csv(run.series, b + "/timeseries.csv");
+  EXPECT_EQ(slurp(a + "/timeseries.csv"), slurp(b + "/timeseries.csv"));
+  EXPECT_FALSE(fs::exists(a + "/timeseries.csv.tmp"));
+  EXPECT_NE(slurp(a + "/summary.json").find(fmt::format("\"rows\": {},", run.series.t.size())), std::string::npos);
 }
 
 TEST(Cli, EmtIsRefusedClearly) {

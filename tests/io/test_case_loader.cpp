@@ -363,3 +363,15 @@ TEST(CaseLoader, OverridesFragmentExtendsToTheSameCase) {
   overrides_fragment(doc, {"lines.L9.x_pu=0.2"}, bad);
   EXPECT_FALSE(bad.empty());
 }
+
+// record.dt defaults by formulation (case_spec.hpp kEmtRecordDt): an EMT run records the
+// waveforms; a dt the case gives is kept in either formulation.
+TEST(CaseLoader, RecordIntervalDefaultsByFormulation) {
+  EXPECT_DOUBLE_EQ(load_case_text(kMini, "in.yaml").record.dt, kPhasorRecordDt);
+  EXPECT_DOUBLE_EQ(load_case_text(kMini, "in.yaml", {"simulation.formulation=emt"}).record.dt, kEmtRecordDt);
+  EXPECT_DOUBLE_EQ(
+      load_case_text(kMini + "record: {dt: 0.002}\n", "in.yaml", {"simulation.formulation=emt"}).record.dt,
+      0.002);
+  EXPECT_DOUBLE_EQ(load_case_text(kMini, "in.yaml", {"simulation.formulation=emt", "record.dt=5e-5"}).record.dt,
+                   5e-5);
+}

@@ -1,0 +1,83 @@
+// CsvStream: the streamed file is byte for byte the in-memory writer's, appears under its name
+// only when committed, and an abandoned stream leaves nothing behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/csv_stream.hpp"
+#include "io/timeseries.hpp"
+
+using namespace tcsim::io;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tcsim_csv_stream_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+// Enough rows to cross the stream's 1 MiB flush several times, with values that need all ten
+// significant digits and some that do not.
+TimeSeries sample_series() {
+  TimeSeries ts;
+  ts.names = {"gen.G1.delta_deg", "bus.7.va_pu", "tcsc.T1.vca_kv"};
+  for (int k = 0; k < 60000; ++k) {
+    const double t = k * 1e-4;
+    ts.add_row(t, {1.0 / (k + 3), std::cos(377 * t), k % 7 == 0 ? 0.0 : -123.456 * k});
+  }
+  return ts;
+}
+
+}  // namespace
+
+TEST(CsvStream, StreamedFileEqualsTheInMemoryWriter) {
+  const std::string d = scratch("equal");
+  const TimeSeries ts = sample_series();
+  write_csv(ts, d + "/memory.csv");
+  CsvStream s(d + "/stream.csv", ts.names);
+  for (size_t k = 0; k < ts.t.size(); ++k) s.row(ts.t[k], ts.rows[k].data(), ts.rows[k].size());
+  EXPECT_FALSE(fs::exists(d + "/stream.csv"));  // only the temporary until committed
+  s.commit();
+  EXPECT_EQ(s.rows(), 60000);
+  EXPECT_FALSE(fs::exists(d + "/stream.csv.tmp"));
+  const std::string a = slurp(d + "/memory.csv"), b = slurp(d + "/stream.csv");
+  EXPECT_GT(a.size(), 2u << 20);  // crossed the 1 MiB flush twice
+  EXPECT_TRUE(a == b);
+  const TimeSeries back = read_csv(d + "/stream.csv");
+  ASSERT_EQ(back.t.size(), ts.t.size());
+  EXPECT_NEAR(back.rows[12345][1], ts.rows[12345][1], 1e-9);  // %.10g
+}
+
+TEST(CsvStream, AnAbandonedStreamLeavesNoFile) {
+  const std::string d = scratch("abandoned");
+  {
+    CsvStream s(d + "/timeseries.csv", {"x"});
+    const double v = 1;
+    s.row(0, &v, 1);
+  }
+  EXPECT_TRUE(fs::is_empty(d));
+}
+
+TEST(CsvStream, AnUnwritablePathIsAClearError) {
+  try {
+    CsvStream s("/nonexistent_dir_tcsim/timeseries.csv", {"x"});
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_tcsim/timeseries.csv.tmp: cannot open for writing"),
+              std::string::npos);
+  }
+}
