@@ -78,6 +78,7 @@ std::vector<const char*> exciter_blocks(const io::GeneratorSpec& g) {
   if (g.exciter_esst3a) v.push_back("exciter_esst3a");
   if (g.exciter_ieeex1) v.push_back("exciter_ieeex1");
   if (g.exciter_esdc2a) v.push_back("exciter_esdc2a");
+  if (g.exciter_exdc2) v.push_back("exciter_exdc2");
   if (g.exciter_sexs) v.push_back("exciter_sexs");
   return v;
 }
@@ -306,11 +307,14 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
         return std::make_unique<machines::ExciterESST3A>(g.id, g.bus, e, ports);
       })));
       controls.set(g.id, true, [ex](double t, double d) { ex->add_vref_step(t, d); });
-    } else if (g.exciter_ieeex1 || g.exciter_esdc2a || g.exciter_sexs) {
-      machines::DcExciterPorts ports;  // PSS/E exciters: IEEEX1, ESDC2A, SEXS
+    } else if (g.exciter_ieeex1 || g.exciter_esdc2a || g.exciter_exdc2 || g.exciter_sexs) {
+      machines::DcExciterPorts ports;  // PSS/E exciters: IEEEX1, ESDC2A, EXDC2, SEXS
       if (auto it = vs_inputs.find(g.id); it != vs_inputs.end()) ports.vs = it->second;
       if (setup.bus_v_kv > 0) ports.vt_scale = setup.bus_v_kv / machine_kv;
-      const char* block = g.exciter_ieeex1 ? "exciter_ieeex1" : g.exciter_esdc2a ? "exciter_esdc2a" : "exciter_sexs";
+      const char* block = g.exciter_ieeex1   ? "exciter_ieeex1"
+                          : g.exciter_esdc2a ? "exciter_esdc2a"
+                          : g.exciter_exdc2  ? "exciter_exdc2"
+                                             : "exciter_sexs";
       std::function<void(double, double)> step;
       if (g.exciter_sexs) {
         auto* ex = static_cast<machines::ExciterSEXS*>(&sys.add(checked(g, block, [&] {
@@ -319,8 +323,9 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
         step = [ex](double t, double d) { ex->add_vref_step(t, d); };
       } else {
         auto* ex = static_cast<machines::ExciterDC*>(&sys.add(checked(g, block, [&] {
-          return g.exciter_ieeex1 ? std::make_unique<machines::ExciterDC>(g.id, g.bus, *g.exciter_ieeex1, ports)
-                                  : std::make_unique<machines::ExciterDC>(g.id, g.bus, *g.exciter_esdc2a, ports);
+          if (g.exciter_ieeex1) return std::make_unique<machines::ExciterDC>(g.id, g.bus, *g.exciter_ieeex1, ports);
+          if (g.exciter_esdc2a) return std::make_unique<machines::ExciterDC>(g.id, g.bus, *g.exciter_esdc2a, ports);
+          return std::make_unique<machines::ExciterDC>(g.id, g.bus, *g.exciter_exdc2, ports);
         })));
         step = [ex](double t, double d) { ex->add_vref_step(t, d); };
       }

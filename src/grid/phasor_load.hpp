@@ -12,7 +12,8 @@
 // it drew there: P = P(V_e) (V/V_e)^2 (likewise Q). Constant-impedance loads and loads already in
 // low-voltage mode need no relaxing and are left alone. The relaxed mode only lasts for one
 // consistent initialisation: settle_modes() then puts the load in its normal or low-voltage mode
-// by its new voltage.
+// by its new voltage, leaving it (like the low-voltage mode) for normal only above Vth +
+// v_hysteresis (phasor_load.cpp, mode_for).
 // Load steps and rejection scale P0 and Q0 at commanded instants.
 #pragma once
 

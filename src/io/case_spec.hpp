@@ -221,6 +221,7 @@ struct GeneratorSpec {
   std::optional<machines::GenclsParams> machine_gencls;
   std::optional<machines::IEEEX1Params> exciter_ieeex1;
   std::optional<machines::ESDC2AParams> exciter_esdc2a;
+  std::optional<machines::EXDC2Params> exciter_exdc2;
   std::optional<machines::SEXSParams> exciter_sexs;
   std::optional<machines::Tgov1Params> governor_tgov1;
   std::optional<machines::Ieeeg1Params> governor_ieeeg1;
@@ -247,6 +248,7 @@ struct GeneratorSpec {
     v.optional("machine_gencls", machine_gencls, "PSS/E GENCLS classical machine (RMS, phasor only; no exciter)");
     v.optional("exciter_ieeex1", exciter_ieeex1, "PSS/E IEEEX1 exciter (IEEE Type 1 / DC1)");
     v.optional("exciter_esdc2a", exciter_esdc2a, "PSS/E ESDC2A exciter (IEEE 421.5 DC2A)");
+    v.optional("exciter_exdc2", exciter_exdc2, "PSS/E EXDC2 exciter (1981 IEEE Type DC2)");
     v.optional("exciter_sexs", exciter_sexs, "PSS/E SEXS simplified excitation system");
     v.optional("exciter_exst1", exciter_exst1, "PSS/E EXST1 exciter (IEEE 1981 Type ST1)");
     v.optional("exciter_esst3a", exciter_esst3a, "PSS/E ESST3A exciter (IEEE 421.5-2005 Type ST3A)");

@@ -55,6 +55,7 @@ const std::vector<DyrModel>& dyr_models() {
         dyr_model("machine_gencls", &GeneratorSpec::machine_gencls),
         dyr_model("exciter_ieeex1", &GeneratorSpec::exciter_ieeex1),
         dyr_model("exciter_esdc2a", &GeneratorSpec::exciter_esdc2a),
+        dyr_model("exciter_exdc2", &GeneratorSpec::exciter_exdc2),
         dyr_model("exciter_sexs", &GeneratorSpec::exciter_sexs),
         dyr_model("exciter_exst1", &GeneratorSpec::exciter_exst1),
         dyr_model("exciter_esst3a", &GeneratorSpec::exciter_esst3a),
@@ -170,7 +171,7 @@ bool as_number(const std::string& s, double& x) {
 const char* unsupported_role(const std::string& model) {
   static const std::map<std::string, DyrRole> known = {
       {"GENSAE", DyrRole::Machine},   {"GENROE", DyrRole::Machine},  {"GENTPJ", DyrRole::Machine},
-      {"GENTPF", DyrRole::Machine},   {"GENDCO", DyrRole::Machine},  {"EXDC2", DyrRole::Exciter},
+      {"GENTPF", DyrRole::Machine},   {"GENDCO", DyrRole::Machine},  {"EXDC1", DyrRole::Exciter},
       {"ESDC1A", DyrRole::Exciter},   {"EXAC1", DyrRole::Exciter},   {"ESAC1A", DyrRole::Exciter},
       {"ESAC4A", DyrRole::Exciter},   {"ESST1A", DyrRole::Exciter},  {"ESST4B", DyrRole::Exciter},
       {"SCRX", DyrRole::Exciter},     {"EXPIC1", DyrRole::Exciter},  {"IEEET1", DyrRole::Exciter},

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -10,6 +11,13 @@ namespace tcsim::machines {
 
 using engine::Lim;
 using engine::VarType;
+
+QuadraticSaturation DcExciterParams::saturation() const {
+  // SE(E1) = 0 read as no saturation (the default; exciter_dc.hpp).
+  if (saturation_se1_zero == "none" && std::min(E1, E2) >= 0 && (E1 <= E2 ? SE1 : SE2) == 0)
+    return {};
+  return QuadraticSaturation::from_points(E1, SE1, E2, SE2);
+}
 
 void DcExciterParams::validate(const char* model) const {
   auto fail = [&](const std::string& m) {
@@ -25,8 +33,10 @@ void DcExciterParams::validate(const char* model) const {
     fail(fmt::format("VRMIN = {} must be below VRMAX = {}", VRMIN, VRMAX));
   if (VRMAX == 0 && !(E2 > 0 && SE2 > 0))
     fail("VRMAX = 0 asks for VRMAX computed from the saturation at E2: give E2 and SE(E2) > 0");
+  if (saturation_se1_zero != "none" && saturation_se1_zero != "quadratic")
+    fail("saturation_se1_zero must be none or quadratic, not '" + saturation_se1_zero + "'");
   try {
-    (void)QuadraticSaturation::from_points(E1, SE1, E2, SE2);
+    (void)saturation();
   } catch (const std::invalid_argument& e) {
     fail(std::string("exciter saturation: ") + e.what());
   }
@@ -41,8 +51,10 @@ ExciterDC::ExciterDC(std::string gen_id, std::string bus_id, const DcExciterPara
       type_(type),
       limits_times_vt_(limits_times_vt),
       ports_(std::move(ports)) {
-  p_.validate(type_ == Type::IEEEX1 ? IEEEX1Params::kDyrModel : ESDC2AParams::kDyrModel);
-  sat_ = QuadraticSaturation::from_points(p_.E1, p_.SE1, p_.E2, p_.SE2);
+  p_.validate(type_ == Type::IEEEX1   ? IEEEX1Params::kDyrModel
+              : type_ == Type::ESDC2A ? ESDC2AParams::kDyrModel
+                                      : EXDC2Params::kDyrModel);
+  sat_ = p_.saturation();
   ll_ = {p_.TC, p_.TB};
   rf_ = {p_.KF, p_.TF1};
 }
@@ -55,6 +67,10 @@ ExciterDC::ExciterDC(std::string gen_id, std::string bus_id, const IEEEX1Params&
 ExciterDC::ExciterDC(std::string gen_id, std::string bus_id, const ESDC2AParams& p,
                      DcExciterPorts ports)
     : ExciterDC(std::move(gen_id), std::move(bus_id), p, Type::ESDC2A, true, std::move(ports)) {}
+
+ExciterDC::ExciterDC(std::string gen_id, std::string bus_id, const EXDC2Params& p,
+                     DcExciterPorts ports)
+    : ExciterDC(std::move(gen_id), std::move(bus_id), p, Type::EXDC2, true, std::move(ports)) {}
 
 void ExciterDC::declare(engine::Layout& l) {
   auto type = [](bool dyn) { return dyn ? VarType::Differential : VarType::Algebraic; };

@@ -1,18 +1,32 @@
-// PSS/E DC-commutator exciters IEEEX1 and ESDC2A (PSS/E Program Application Guide Vol. 2 /
-// Model Library: IEEEX1 "1979 IEEE Type 1 and 1981 IEEE Type DC1", ESDC2A "IEEE 421.5-2005
-// DC2A"; block diagrams IEEE Std 421.5-2005 §5.1 Fig. 5-1 and §5.2 Fig. 5-2):
+// PSS/E DC-commutator exciters IEEEX1, ESDC2A and EXDC2 (PSS/E Program Application Guide Vol. 2
+// / Model Library: IEEEX1 "1979 IEEE Type 1 and 1981 IEEE Type DC1", ESDC2A "IEEE 421.5-2005
+// DC2A", EXDC2 "1981 IEEE Type DC2"; block diagrams IEEE Std 421.5-2005 §5.1 Fig. 5-1 and §5.2
+// Fig. 5-2, IEEE Committee Report, "Excitation System Models for Power System Stability Studies",
+// IEEE Trans. PAS-100(2), 1981, Type DC2):
 //
 //   Vc  = Vt / (1 + s TR)                                         transducer
 //   Vi  = Vref - Vc + Vs - VF                                     error (Vs: supplementary input)
 //   y1  = (1 + s TC)/(1 + s TB) Vi                                lead-lag
 //   VR  = KA/(1 + s TA) y1,  VRMIN' <= VR <= VRMAX'               non-windup
 //           IEEEX1: VRMAX' = VRMAX, VRMIN' = VRMIN
-//           ESDC2A: VRMAX' = VRMAX Vt, VRMIN' = VRMIN Vt (421.5 DC2A: "proportional to Vt")
+//           ESDC2A, EXDC2: VRMAX' = VRMAX Vt, VRMIN' = VRMIN Vt (DC2/DC2A: "proportional to Vt")
 //   TE Efd' = VR - (KE + SE(Efd)) Efd                             DC exciter, no output limit
 //   VF  = s KF/(1 + s TF1) Efd                                    rate feedback
 //
 // SE is the PSS/E quadratic saturation through (E1, SE(E1)), (E2, SE(E2)) (psse_saturation.hpp),
-// taken as 0 for Efd below its threshold A (negative Efd included).
+// taken as 0 for Efd below its threshold A (negative Efd included). SE(E1) = 0 at the lower point
+// (the Kundur EXDC2 data: E1 = 0, SE(E1) = 0, E2 = 1, SE(E2) = 1) is read two ways, an option
+// (saturation_se1_zero): "none" (default) = no saturation, as OpenIPSL's "PTI PSS/E" saturation
+// function SE (returns 0 when SE1 = 0) and ANDES's ExcQuadSat (a = sqrt(SE1 E1/(SE2 E2)) = 0 makes
+// B = 0; its EXDC2 notes that E1 = SE1 = 0, E2 = SE2 = 1 disables saturation) do; "quadratic" =
+// the quadratic through both points, A = E1 (E1 = 0: SE(Efd) = SE(E2) Efd/E2, for the Kundur data
+// SE = Efd, which cannot initialise: VR0 = Efd0 (KE + Efd0) is above VRMAX Vt). What PSS/E itself
+// does could not be confirmed from a public PSS/E text.
+//
+// EXDC2 is ESDC2A's component with the same CONs: the 1981 DC2 and the 2005 DC2A differ only in
+// the UEL input (an HV gate in DC2A), which neither models, so EXDC2 maps one to one onto the
+// ESDC2A equations here (ANDES's EXDC2 keeps the limits constant and multiplies Efd by the speed;
+// PSS/E's, the 1981 report's and OPAL-RT's EXDC2 scale the limits by Vt, as here).
 //
 // PSS/E's initialisation rules (PAG Vol. 2 §15.2.4, as cited and applied by OpenIPSL's PSS/E
 // DC exciter models; ANDES differs: it takes VRMAX = 0 as 999, unlimited, and KE as given):
@@ -60,11 +74,13 @@ struct DcExciterPorts {
 class ExciterDC : public engine::Block<ExciterDC, 8, 5> {
  public:
   enum Local { VC, XLL, VR, XF, EFD, VRB, VIB, VS };
-  enum class Type { IEEEX1, ESDC2A };
+  enum class Type { IEEEX1, ESDC2A, EXDC2 };
 
   ExciterDC(std::string gen_id, std::string bus_id, const IEEEX1Params& p,
             DcExciterPorts ports = {});
   ExciterDC(std::string gen_id, std::string bus_id, const ESDC2AParams& p,
+            DcExciterPorts ports = {});
+  ExciterDC(std::string gen_id, std::string bus_id, const EXDC2Params& p,
             DcExciterPorts ports = {});
   std::string kind() const override { return "exciter"; }
   void declare(engine::Layout& l) override;

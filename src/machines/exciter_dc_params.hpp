@@ -1,13 +1,16 @@
-// Parameters of the PSS/E DC-commutator exciters IEEEX1 and ESDC2A (see exciter_dc.hpp for the
-// model), header-only and free of engine types so the case loader can declare them without
-// pulling in the model. The two share one CON list (PSS/E Model Library, IEEEX1 and ESDC2A):
+// Parameters of the PSS/E DC-commutator exciters IEEEX1, ESDC2A and EXDC2 (see exciter_dc.hpp for
+// the model), header-only and free of engine types so the case loader can declare them without
+// pulling in the model. The three share one CON list (PSS/E Model Library, IEEEX1, ESDC2A, EXDC2):
 //   TR, KA, TA, TB, TC, VRMAX, VRMIN, KE, TE, KF, TF1, Switch, E1, SE(E1), E2, SE(E2)
-// and differ only in the regulator limits (ESDC2A: VRMAX·Vt, VRMIN·Vt; IEEE 421.5-2005 §5.2).
+// and differ only in the regulator limits (ESDC2A, EXDC2: VRMAX·Vt, VRMIN·Vt; IEEE 421.5-2005
+// §5.2, 1981 IEEE Type DC2).
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "io/fields.hpp"
+#include "machines/psse_saturation.hpp"
 
 namespace tcsim::machines {
 
@@ -20,6 +23,10 @@ struct DcExciterParams {
   double KF = 0.0, TF1 = 1.0;       // rate feedback gain, s
   double Switch = 0.0;              // PSS/E CON; only 0 is defined
   double E1 = 0.0, SE1 = 0.0, E2 = 0.0, SE2 = 0.0;  // saturation points SE(E1), SE(E2)
+  // What SE(E1) = 0 at the lower point means (references differ, exciter_dc.hpp): "none" = no
+  // saturation (OpenIPSL's PSS/E function SE, ANDES ExcQuadSat), "quadratic" = the quadratic
+  // through both points, its threshold A at E1.
+  std::string saturation_se1_zero = "none";
 
   // DYR record order (after BUS 'NAME' ID), CONs J..J+15: the same for IEEEX1 and ESDC2A.
   static constexpr std::array<const char*, 16> kDyrFields = {
@@ -54,9 +61,16 @@ struct DcExciterParams {
     v.num("E2_pu", E2,
           Num{.def = 0.0, .min = 0, .doc = "exciter voltage of the second saturation point"});
     v.num("SE_E2", SE2, Num{.def = 0.0, .min = 0, .doc = "saturation factor SE(E2)"});
+    v.text("saturation_se1_zero", saturation_se1_zero,
+           {.def = "none",
+            .choices = {"none", "quadratic"},
+            .doc = "SE(E1) = 0: no saturation (none, OpenIPSL/ANDES) or the quadratic through both "
+                   "points with its threshold at E1 (quadratic)"});
   }
   // Throws std::invalid_argument naming the offending parameters; `model` prefixes the message.
   void validate(const char* model) const;
+  // SE(Efd) fitted through the points as saturation_se1_zero reads them (exciter_dc.cpp).
+  QuadraticSaturation saturation() const;
 };
 
 // IEEEX1: 1979 IEEE Type 1 / 1981 IEEE DC1 with PSS/E's conventions; regulator limits constant.
@@ -77,6 +91,12 @@ struct IEEEX1Params : DcExciterParams {
 // ESDC2A: IEEE 421.5-2005 DC2A, regulator limits proportional to the terminal voltage.
 struct ESDC2AParams : DcExciterParams {
   static constexpr const char* kDyrModel = "ESDC2A";
+};
+
+// EXDC2: 1981 IEEE Type DC2 (IEEE 421.5-1992 DC2A) as PSS/E's EXDC2; the ESDC2A equations, limits
+// proportional to the terminal voltage (exciter_dc.hpp states the mapping).
+struct EXDC2Params : DcExciterParams {
+  static constexpr const char* kDyrModel = "EXDC2";
 };
 
 }  // namespace tcsim::machines

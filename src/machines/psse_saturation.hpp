@@ -8,7 +8,8 @@
 //   x1 S1 = B (x1 − A)²,  x2 S2 = B (x2 − A)²
 //   ⇒ r = sqrt(x2 S2 / (x1 S1)),  A = (x2 − r x1) / (1 − r),  B = x1 S1 / (x1 − A)².
 // Both values zero means no saturation. One of them zero puts A at that point (the curve leaves
-// zero there). Equal products x1 S1 = x2 S2 have no quadratic through them and are rejected.
+// zero there; (0, 0) gives A = 0, S(x) = S2 x / x2: the exciters decide whether to use this,
+// exciter_dc.hpp). Equal products x1 S1 = x2 S2 have no quadratic through them and are rejected.
 //
 // The function is continuous with a continuous first derivative at x = A (both sides 0 there),
 // so it needs no mode switching in the residual: the branch is taken on the value alone.
@@ -43,7 +44,9 @@ struct QuadraticSaturation {
     };
     if (s1 < 0 || s2 < 0) fail("saturation values must be >= 0");
     if (s1 == 0 && s2 == 0) return {};
-    if (!(x1 > 0) || !(x2 > 0) || x1 == x2) fail("need two distinct positive abscissae");
+    // A point (0, 0) is allowed: the quadratic then starts at the origin (A = 0).
+    const auto usable = [](double x, double s) { return x > 0 || (x == 0 && s == 0); };
+    if (!usable(x1, s1) || !usable(x2, s2) || x1 == x2) fail("need two distinct positive abscissae");
     // Order the points so that the larger abscissa comes second.
     if (x1 > x2) return from_points(x2, s2, x1, s1);
     if (s1 == 0) return {x1, x2 * s2 / ((x2 - x1) * (x2 - x1))};

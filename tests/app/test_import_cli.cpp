@@ -84,13 +84,13 @@ TEST(ImportCli, PsseRawWithDyrWritesTheDynamicBlocks) {
   const auto r = run_cli("import cases/psse/kundur.raw cases/psse/kundur_full.dyr --out " + dir +
                          "/kundur.yaml");
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("4 generators, 4 machine, 4 governor models"), std::string::npos) << r.out;
-  EXPECT_NE(r.err.find("kundur_full.dyr:4: model EXDC2 (exciter) of generator 1_1 is not supported"),
-            std::string::npos)
-      << r.err;
+  EXPECT_NE(r.out.find("4 generators, 4 machine, 4 exciter, 4 governor models"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.err.find("EXDC2"), std::string::npos) << r.err;  // imported, no warning
   const std::string yaml = slurp(dir + "/kundur.yaml");
   EXPECT_NE(yaml.find("# kundur_full.dyr:1-3: 1 'GENROU' 1 8.0000"), std::string::npos);
   EXPECT_NE(yaml.find("# kundur_full.dyr:8-9: 1 'TGOV1' 1 0.50000E-01"), std::string::npos);
+  EXPECT_NE(yaml.find("# kundur_full.dyr:4-7: 1 'EXDC2' 1 0.20000E-01"), std::string::npos);
   // The same import in memory: validate (every check of run before integrating) takes the RAW
   // file with --dyr, and --dyr on a YAML case is a usage error.
   const auto v = run_cli("validate cases/psse/kundur.raw --dyr cases/psse/kundur_full.dyr -q");

@@ -68,6 +68,25 @@ TEST(PhasorLoad, RelaxedLoadReturnsToItsCharacteristicWhereItsVoltageAllows) {
   EXPECT_NEAR(r.p_mw(), 100.0 * 0.9, 1e-9);  // constant current again
 }
 
+TEST(PhasorLoad, RelaxedLoadInsideTheHysteresisBandSettlesLow) {
+  // The relaxed constant impedance draws less than the load's own characteristic below the
+  // pre-event voltage, so its voltage overstates the load's: within Vth + hysteresis it is not
+  // taken as a sign that constant power is solvable (the Kundur bolted fault at bus 8 put bus 7's
+  // load at 0.7007 there, with no constant-power point). It ends like the low-voltage mode.
+  const double h = grid::PhasorLoad::kDefaultHysteresisPu;
+  for (double v : {0.7 + 0.5 * h, 0.7 + 2 * h}) {
+    LoadRig r({.z = 0, .i = 0, .p = 1}, {.z = 0, .i = 0, .p = 1});
+    r.set_v(0.95);
+    ASSERT_TRUE(r.load->relax_for_consistency(0.0, r.y.data(), r.yp.data()));
+    r.set_v(v);
+    EXPECT_TRUE(r.load->settle_modes(0.0, r.y.data(), r.yp.data()));
+    const bool low = v < 0.7 + h;
+    EXPECT_EQ(r.load->mode(), low ? grid::PhasorLoad::Mode::Low : grid::PhasorLoad::Mode::Normal) << v;
+    // Low: P0 (V/Vth)^2; normal: P0.
+    EXPECT_NEAR(r.p_mw(), low ? 100.0 * (v / 0.7) * (v / 0.7) : 100.0, 1e-9) << v;
+  }
+}
+
 TEST(PhasorLoad, LowVoltageModeHasHysteresis) {
   // Below 0.7 pu the load is in low-voltage mode; it leaves only above 0.7 + hysteresis, so a
   // voltage sitting at the threshold does not chatter.

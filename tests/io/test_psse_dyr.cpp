@@ -94,10 +94,28 @@ TEST(PsseDyr, KundurGenrouFieldByField) {
   EXPECT_EQ(m.Ra_pu, 0);    // RAW ZR
   EXPECT_EQ(by_id(n.spec.generators, "3_1").machine_genrou->H_s, 6.175);
   for (const auto& g : n.spec.generators) EXPECT_TRUE(g.machine_genrou) << g.id;
-  // The EXDC2 exciters are not tcsim models: one warning each, with its line and what stays.
+  // The EXDC2 exciters, in the CON order of ESDC2A (exciter_dc_params.hpp):
+  // kundur_full.dyr:4-7: 1 'EXDC2 ' 1 0.02 20 0.02 1 1 5.2 -4.16 1 0.83 0.0754 1.246 0 0 0 1 1 /
+  for (const auto& g : n.spec.generators) EXPECT_TRUE(g.exciter_exdc2) << g.id;
+  const auto& e = *g1.exciter_exdc2;
+  EXPECT_EQ(e.TR, 0.02);
+  EXPECT_EQ(e.KA, 20);
+  EXPECT_EQ(e.TA, 0.02);
+  EXPECT_EQ(e.TB, 1);
+  EXPECT_EQ(e.TC, 1);
+  EXPECT_EQ(e.VRMAX, 5.2);
+  EXPECT_EQ(e.VRMIN, -4.16);
+  EXPECT_EQ(e.KE, 1);
+  EXPECT_EQ(e.TE, 0.83);
+  EXPECT_EQ(e.KF, 0.0754);
+  EXPECT_EQ(e.TF1, 1.246);
+  EXPECT_EQ(e.E1, 0);
+  EXPECT_EQ(e.SE1, 0);
+  EXPECT_EQ(e.E2, 1);
+  EXPECT_EQ(e.SE2, 1);
+  EXPECT_EQ(e.saturation_se1_zero, "none");
   for (int line : {4, 13, 22, 31})
-    EXPECT_TRUE(has_warning(n, dyr + ":" + std::to_string(line) + ":", "EXDC2"));
-  EXPECT_TRUE(has_warning(n, dyr + ":4:", "constant field voltage"));
+    EXPECT_FALSE(has_warning(n, dyr + ":" + std::to_string(line) + ":", "EXDC2"));
   // ANDES's event record is not a model.
   EXPECT_TRUE(has_warning(n, dyr + ":37:", "'Toggle'"));
 }
@@ -130,7 +148,7 @@ TEST(PsseDyr, ExtendsImportsRawAndDyrInMemory) {
   EXPECT_EQ(c.buses.size(), 10u);
   ASSERT_TRUE(by_id(c.generators, "4_1").machine_genrou);
   EXPECT_EQ(c.simulation.t_end, 2);
-  EXPECT_FALSE(c.import_warnings.empty());  // the EXDC2 records, among others
+  EXPECT_FALSE(c.import_warnings.empty());  // ANDES's 'Toggle' record, among others
   // A DYR file without its RAW file before it is an error naming the extends entry.
   try {
     load_case_text("extends: [" + rel + "/kundur_full.dyr]\n", (dir / "bad.yaml").string());
