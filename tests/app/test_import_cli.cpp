@@ -90,7 +90,7 @@ TEST(ImportCli, PsseRawWithDyrWritesTheDynamicBlocks) {
   const std::string yaml = slurp(dir + "/kundur.yaml");
   EXPECT_NE(yaml.find("# kundur_full.dyr:1-3: 1 'GENROU' 1 8.0000"), std::string::npos);
   EXPECT_NE(yaml.find("# kundur_full.dyr:8-9: 1 'TGOV1' 1 0.50000E-01"), std::string::npos);
-  EXPECT_NE(yaml.find("# kundur_full.dyr:4-7: 1 'EXDC2' 1 0.20000E-01"), std::string::npos);
+  EXPECT_NE(yaml.find("# kundur_full.dyr:4-7: 1 'EXDC2 ' 1 0.20000E-01"), std::string::npos);
   // The same import in memory: validate (every check of run before integrating) takes the RAW
   // file with --dyr, and --dyr on a YAML case is a usage error.
   const auto v = run_cli("validate cases/psse/kundur.raw --dyr cases/psse/kundur_full.dyr -q");

@@ -3,7 +3,7 @@
 // its pre-fault operating point. The network after clearing is the network before it, loads and
 // set-points are unchanged, so the post-fault equilibrium is the pre-fault one: branch flows
 // return to their t = 0 values and the machines' relative angles stop moving. Also: the
-// linearisation at t = 0 has no mode in the right half-plane.
+// linearisation at t = 0 has no mode in the right half-plane but NPCC's one physical exciter mode.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -84,10 +84,6 @@ std::pair<double, double> flow_return(const io::TimeSeries& ts, double t0, doubl
 class PsseFaultCase : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PsseFaultCase, RunsTo10sAndReturnsToThePreFaultPoint) {
-  if (std::string(GetParam()) == "kundur_fault.yaml")
-    GTEST_SKIP() << "known failure, not hidden: IDACalcIC fails at the bolted fault's onset "
-                    "(t = 1 s, IDA_LINESEARCH_FAIL, bus 7 driven to 7 pu) with the GENROU "
-                    "machines; a fault reactance of 0.01 pu runs. Reported to the lead.";
   const CaseRun r = run_case(GetParam());
   ASSERT_TRUE(r.result.ok) << r.result.message;
   EXPECT_NEAR(r.ts.t.back(), 10.0, 1e-9);
@@ -110,32 +106,64 @@ TEST_P(PsseFaultCase, RunsTo10sAndReturnsToThePreFaultPoint) {
   EXPECT_LT(off, 0.005 * largest) << GetParam();
 }
 
+// Root in (lo, hi) of a polynomial-valued f with a sign change there, by bisection.
+template <class F>
+double bisect(F f, double lo, double hi) {
+  for (int k = 0; k < 200; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (f(lo) * f(mid) <= 0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 TEST_P(PsseFaultCase, NoUnstableModeAtTheOperatingPoint) {
-  // Known findings, reported to the lead rather than hidden (docs/import.md, cases/psse/README.md):
-  // Kundur with constant field voltage (its EXDC2 exciters are not a tcsim model) has a real mode
-  // at +0.38 1/s on the machines' E'q; NPCC a real mode at +0.011 1/s on the IEEEX1 rate-feedback
-  // states of generators 23_1 and 23_2.
-  if (std::string(GetParam()) == "kundur_fault.yaml" ||
-      std::string(GetParam()) == "npcc_fault.yaml")
-    GTEST_SKIP() << "known unstable real mode at the operating point, see the comment";
+  // NPCC has one, and it is physical for the data (cases/psse/README.md): generators 23_1 and
+  // 23_2 share bus 23 and have the same self-excited IEEEX1 (KE = -0.05 < 0) without reactive
+  // compensation. Whatever the machines, a combination of the two exciters leaves Vt unchanged,
+  // so the system has, exactly, the root of one exciter's own loop with Vt held:
+  //   (TE s + KE + d(SE Efd)/dEfd)(1 + s TF1)(1 + s TA) + KA KF s = 0
+  // (Efd0 = 1.88, 1.94 lie below the saturation threshold A = 1.975: no slope). KE < 0 puts it in
+  // the right half-plane at -KE/(TE + KA KF - KE TF1) = +0.011 1/s to first order.
+  const bool npcc = std::string(GetParam()) == "npcc_fault.yaml";
   const auto spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/psse/" + GetParam());
   auto m = app::build_model(spec);
   const auto modes = analysis::modal_analysis(analysis::linearise(*m.system, 0.0, m.y0));
   // The angle reference is a mode at (numerically) zero in every system without an infinite bus
   // (ModalOptions::zero_tol); every other mode must be in the left half-plane.
-  double rightmost = -INFINITY;
+  double rightmost = -INFINITY, unseen_exciter = NAN;
   std::size_t zero_modes = 0;
+  if (npcc) {
+    const auto& g1 = *std::find_if(spec.generators.begin(), spec.generators.end(),
+                                   [](const auto& g) { return g.id == "23_1"; });
+    const auto& g2 = *std::find_if(spec.generators.begin(), spec.generators.end(),
+                                   [](const auto& g) { return g.id == "23_2"; });
+    ASSERT_TRUE(g1.exciter_ieeex1 && g2.exciter_ieeex1);
+    const auto& e = *g1.exciter_ieeex1;
+    ASSERT_EQ(e.KE, g2.exciter_ieeex1->KE);
+    ASSERT_EQ(e.KA, g2.exciter_ieeex1->KA);
+    ASSERT_LT(e.KE, 0.0);
+    unseen_exciter = bisect(
+        [&](double s) { return (e.TE * s + e.KE) * (1 + s * e.TF1) * (1 + s * e.TA) + e.KA * e.KF * s; },
+        0.0, 1.0);
+  }
   for (const auto& md : modes.modes) {
     if (md.near_zero) {
       ++zero_modes;
       continue;
     }
+    if (npcc && std::abs(md.real - unseen_exciter) < 1e-8 * unseen_exciter && std::abs(md.imag) < 1e-12) {
+      std::printf("npcc: the exciter mode Vt does not see: %.12g 1/s (closed form %.12g)\n", md.real,
+                  unseen_exciter);
+      continue;
+    }
     rightmost = std::max(rightmost, md.real);
   }
+  if (npcc) EXPECT_EQ(modes.num_unstable(), 1) << "the unseen exciter mode, and no other";
   std::printf(
       "%s: %zu states, %zu near-zero modes, rightmost other eigenvalue real part %.4g 1/s\n",
       GetParam(), modes.states.size(), zero_modes, rightmost);
-  EXPECT_EQ(modes.num_unstable(), 0) << GetParam();
+  if (!npcc) EXPECT_EQ(modes.num_unstable(), 0) << GetParam();
+  EXPECT_LT(rightmost, 0.0) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Systems, PsseFaultCase,
