@@ -158,12 +158,37 @@ TEST_P(PsseFaultCase, NoUnstableModeAtTheOperatingPoint) {
     }
     rightmost = std::max(rightmost, md.real);
   }
-  if (npcc) EXPECT_EQ(modes.num_unstable(), 1) << "the unseen exciter mode, and no other";
+  // NPCC: the unseen exciter mode, and no other.
+  EXPECT_EQ(modes.num_unstable(), npcc ? 1 : 0) << GetParam();
   std::printf(
       "%s: %zu states, %zu near-zero modes, rightmost other eigenvalue real part %.4g 1/s\n",
       GetParam(), modes.states.size(), zero_modes, rightmost);
-  if (!npcc) EXPECT_EQ(modes.num_unstable(), 0) << GetParam();
   EXPECT_LT(rightmost, 0.0) << GetParam();
+}
+
+TEST(PsseKundur, ConstantFieldVoltageWithConstantPowerLoadsHasTheRealUnstableMode) {
+  // Before EXDC2 was a model the Kundur case ran with constant field voltage and had a real mode
+  // at +0.38 1/s on the machines' E'q. It is a voltage instability of constant-power loads without
+  // voltage control, not a machine bug: with the same held field voltages and the loads made
+  // constant impedance it is gone, and with the EXDC2 exciters (the case as shipped) too.
+  auto rightmost_real = [](const io::CaseSpec& spec) {
+    auto m = app::build_model(spec);
+    const auto modes = analysis::modal_analysis(analysis::linearise(*m.system, 0.0, m.y0));
+    double r = -INFINITY;
+    for (const auto& md : modes.modes)
+      if (!md.near_zero && std::abs(md.imag) < 1e-12) r = std::max(r, md.real);
+    return r;
+  };
+  auto spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/psse/kundur_fault.yaml");
+  EXPECT_LT(rightmost_real(spec), 0.0);
+  for (auto& g : spec.generators) g.exciter_exdc2.reset();  // held Efd
+  const double held = rightmost_real(spec);
+  EXPECT_GT(held, 0.0);  // 0.38 1/s
+  for (auto& l : spec.loads) l.p_model = l.q_model = {.z = 1, .i = 0, .p = 0};
+  const double held_z = rightmost_real(spec);
+  EXPECT_LT(held_z, 0.0);
+  std::printf("kundur, rightmost real mode: %.4g 1/s with held Efd, %.4g with constant-Z loads\n",
+              held, held_z);
 }
 
 INSTANTIATE_TEST_SUITE_P(Systems, PsseFaultCase,

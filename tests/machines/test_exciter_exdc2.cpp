@@ -54,9 +54,9 @@ struct LinearLoop {
   Eigen::Matrix<double, 4, 2> B;
   explicit LinearLoop(const DcExciterParams& p) {
     const double kf = p.KF / p.TF1;
-    A << -1 / p.TR, 0, 0, 0,                                              //
-        -p.KA / p.TA, -1 / p.TA, -p.KA * kf / p.TA, p.KA * kf / p.TA,     //
-        0, 1 / p.TE, -p.KE / p.TE, 0,                                     //
+    A << -1 / p.TR, 0, 0, 0,                                           //
+        -p.KA / p.TA, -1 / p.TA, -p.KA * kf / p.TA, p.KA * kf / p.TA,  //
+        0, 1 / p.TE, -p.KE / p.TE, 0,                                  //
         0, 0, 1 / p.TF1, -1 / p.TF1;
     B << 0, 1 / p.TR,  //
         p.KA / p.TA, 0, 0, 0, 0, 0;
@@ -124,7 +124,7 @@ TEST(ExciterEXDC2, IsEsdc2aOnTheSameData) {
     err = std::max(err, std::fabs(ra.trace.y[k][a.efd] - rb.trace.y[k][b.efd]));
   EXPECT_EQ(err, 0.0);
   EXPECT_NEAR(ra.trace.at(0.45, a.vreg), 5.2, 1e-9);  // held on VRMAX Vt, Vt = 1
-  EXPECT_NEAR(ra.y[a.vreg], 5.2 * 0.8, 1e-4);          // relaxed onto the lowered ceiling
+  EXPECT_NEAR(ra.y[a.vreg], 5.2 * 0.8, 1e-4);         // relaxed onto the lowered ceiling
 }
 
 TEST(ExciterEXDC2, SaturationDataWithSe1ZeroReadTwoWays) {
