@@ -26,7 +26,9 @@
 // EXDC2 is ESDC2A's component with the same CONs: the 1981 DC2 and the 2005 DC2A differ only in
 // the UEL input (an HV gate in DC2A), which neither models, so EXDC2 maps one to one onto the
 // ESDC2A equations here (ANDES's EXDC2 keeps the limits constant and multiplies Efd by the speed;
-// PSS/E's, the 1981 report's and OPAL-RT's EXDC2 scale the limits by Vt, as here).
+// the 1981 report's DC2 and OPAL-RT's EXDC2, "similar to DC2A, the regulator output limits are
+// proportional to the machine terminal voltage", scale the limits by Vt, as here; the PSS/E
+// diagram itself was not at hand).
 //
 // PSS/E's initialisation rules (PAG Vol. 2 §15.2.4, as cited and applied by OpenIPSL's PSS/E
 // DC exciter models; ANDES differs: it takes VRMAX = 0 as 999, unlimited, and KE as given):
