@@ -38,9 +38,9 @@ void PhasorLoad::initialise(double /*t0*/, double* y, double*) {
 // impedance fitted at the pre-event voltage V_e, which draws less than the load's own
 // characteristic at every V below V_e, so the load's true solution lies below the relaxed
 // voltage V_r. A V_r just above Vth is then no sign that the constant-power mode has a solution
-// (the Kundur bolted fault at bus 8: V_r = 0.7007 at bus 7, and no constant-power point exists;
-// going back to Normal there failed the next consistent initialisation), while the low-voltage
-// mode is consistent anywhere below Vth + hysteresis by its own definition.
+// (the Kundur bolted fault at bus 8: V_r = 0.7007 at bus 7; going back to Normal there, the next
+// consistent initialisation found no constant-power point), while the low-voltage mode is
+// consistent anywhere below Vth + hysteresis by its own definition.
 PhasorLoad::Mode PhasorLoad::mode_for(double v, Mode from) const {
   if (from == Mode::Low || from == Mode::Relaxed) return v > vth_ + vhys_ ? Mode::Normal : Mode::Low;
   return v < vth_ ? Mode::Low : Mode::Normal;
