@@ -70,19 +70,6 @@ std::vector<const char*> machine_blocks(const io::GeneratorSpec& g) {
   return v;
 }
 
-// The exciter blocks a generator gives (the classical machines take none).
-std::vector<const char*> exciter_blocks(const io::GeneratorSpec& g) {
-  std::vector<const char*> v;
-  if (g.exciter_st1a) v.push_back("exciter_st1a");
-  if (g.exciter_exst1) v.push_back("exciter_exst1");
-  if (g.exciter_esst3a) v.push_back("exciter_esst3a");
-  if (g.exciter_ieeex1) v.push_back("exciter_ieeex1");
-  if (g.exciter_esdc2a) v.push_back("exciter_esdc2a");
-  if (g.exciter_exdc2) v.push_back("exciter_exdc2");
-  if (g.exciter_sexs) v.push_back("exciter_sexs");
-  return v;
-}
-
 double machine_v_kv(const io::GeneratorSpec& g) {
   if (g.machine) return g.machine->V_kv;
   if (g.machine_classical) return g.machine_classical->V_kv;
@@ -115,6 +102,18 @@ std::unique_ptr<engine::Component> make_sync_machine(const io::GeneratorSpec& g,
 }
 
 }  // namespace
+
+std::vector<const char*> exciter_blocks(const io::GeneratorSpec& g) {
+  std::vector<const char*> v;
+  if (g.exciter_st1a) v.push_back("exciter_st1a");
+  if (g.exciter_exst1) v.push_back("exciter_exst1");
+  if (g.exciter_esst3a) v.push_back("exciter_esst3a");
+  if (g.exciter_ieeex1) v.push_back("exciter_ieeex1");
+  if (g.exciter_esdc2a) v.push_back("exciter_esdc2a");
+  if (g.exciter_exdc2) v.push_back("exciter_exdc2");
+  if (g.exciter_sexs) v.push_back("exciter_sexs");
+  return v;
+}
 
 model::Formulation formulation_of(const io::CaseSpec& spec) {
   return spec.simulation.formulation == "emt" ? model::Formulation::Emt : model::Formulation::Phasor;

@@ -5,6 +5,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "engine/system.hpp"
 #include "grid/network.hpp"
@@ -34,6 +35,10 @@ class GeneratorControls {
 
 // The case's simulation.formulation.
 model::Formulation formulation_of(const io::CaseSpec& spec);
+
+// The exciter blocks a generator gives, by YAML name (the classical machines take none). Every
+// exciter has the supplementary input gen.<id>.vs a damping controller drives.
+std::vector<const char*> exciter_blocks(const io::GeneratorSpec& g);
 
 // The terminal voltage magnitude meas.<bus>.vt in `form`, added once per bus (devices that
 // regulate a voltage read it instead of the bus variables).

@@ -183,7 +183,7 @@ Actuators controller_actuators(const io::CaseSpec& spec) {
         if (g.id == a.substr(4, a.size() - 7)) gen = &g;
     if (!gen)
       bad(c.where, "actuator", fmt::format("'{}' is not an actuator; use gen.<generator id>.vs or tcsc.<TCSC id>.dkb", a));
-    if (!gen->exciter_st1a && !gen->exciter_ieeex1 && !gen->exciter_esdc2a && !gen->exciter_sexs)
+    if (exciter_blocks(*gen).empty())
       bad(c.where, "actuator", fmt::format("generator '{}' has no exciter whose supplementary input could take it", gen->id));
     if (!act.vs.emplace(gen->id, out).second)
       bad(c.where, "actuator", fmt::format("another controller already drives '{}'", a));

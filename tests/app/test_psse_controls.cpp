@@ -113,3 +113,23 @@ TEST(PsseControls, BuilderErrorsNameTheBlock) {
       "drives this "
       "generator's exciter input");
 }
+
+// Every exciter has the supplementary input a damping controller drives: on the Kundur PSS/E
+// variant (EXDC2 exciters) a lead-lag PSS on gen.1_1.vs builds and moves the eigenvalues.
+TEST(PsseControls, ADampingControllerDrivesAnyExciter) {
+  const std::string dir = std::string(TCSIM_SOURCE_DIR) + "/cases/psse/";
+  const std::string base = "extends: [" + dir + "kundur.raw, " + dir + "kundur_full.dyr]\n";
+  const auto without = eigenvalues(io::load_case_text(base, "probe.yaml"));
+  const auto with = eigenvalues(io::load_case_text(
+      base + "controllers:\n  - {id: pss1, type: lead_lag, input: gen.1_1.omega, actuator: gen.1_1.vs,\n"
+             "     lead_lag: {K: 20, Tw_s: 10, T1_s: 0.05, T2_s: 0.02, T3_s: 3, T4_s: 5.4, u_min: -0.05, u_max: 0.05}}\n",
+      "probe.yaml"));
+  EXPECT_GT(with.size(), without.size());  // the controller's states joined the model
+  auto rightmost_oscillatory = [](const std::vector<std::complex<double>>& ev) {
+    double r = -1e9;
+    for (const auto& l : ev)
+      if (std::abs(l.imag()) > 2 * M_PI * 0.3) r = std::max(r, l.real());
+    return r;
+  };
+  EXPECT_NE(rightmost_oscillatory(with), rightmost_oscillatory(without));
+}
