@@ -38,6 +38,7 @@ void BM_ScaleFault(benchmark::State& state) {
   opt.atol = spec.simulation.atol;
   opt.max_step = spec.simulation.max_step;
   opt.max_num_steps = spec.simulation.max_num_steps;
+  opt.max_order = static_cast<int>(spec.simulation.max_order);
   opt.record_dt = spec.record.dt;
   engine::RunStats stats;
   double wall = 0, cpu = 0;  // on a shared machine the process CPU time is the steadier figure
@@ -64,6 +65,12 @@ void BM_ScaleFault(benchmark::State& state) {
   state.counters["res_evals"] = static_cast<double>(stats.residual_evals);
   state.counters["jac_evals"] = static_cast<double>(stats.jacobian_evals);
   state.counters["factorisations"] = static_cast<double>(stats.linear_setups);
+  state.counters["root_events"] = static_cast<double>(stats.root_events);
+  state.counters["time_events"] = static_cast<double>(stats.time_events);
+  state.counters["reinits"] = static_cast<double>(stats.reinits);
+  state.counters["consistency_solves"] = static_cast<double>(stats.consistency_solves);
+  state.counters["cheap_restarts"] = static_cast<double>(stats.cheap_restarts);
+  state.counters["fallbacks"] = static_cast<double>(stats.consistency_fallbacks);
   state.counters["klu_entries"] = static_cast<double>(stats.factorised_entries);
   const double per_step = wall / iters / static_cast<double>(std::max(1L, stats.steps));
   state.counters["wall_per_step_us"] = 1e6 * per_step;

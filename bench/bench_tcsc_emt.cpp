@@ -27,6 +27,10 @@ void BM_TcscEmtModule1s(benchmark::State& state) {
   state.counters["jacobians"] = static_cast<double>(r.stats.jacobian_evals);
   state.counters["err_test_fails"] = static_cast<double>(r.stats.error_test_fails);
   state.counters["residuals"] = static_cast<double>(r.stats.residual_evals);
+  state.counters["reinits"] = static_cast<double>(r.stats.reinits);
+  state.counters["consistency_solves"] = static_cast<double>(r.stats.consistency_solves);
+  state.counters["cheap_restarts"] = static_cast<double>(r.stats.cheap_restarts);
+  state.counters["fallbacks"] = static_cast<double>(r.stats.consistency_fallbacks);
   state.counters["kb_error"] = r.kb / c.kb(M_PI - alpha) - 1.0;
 }
 BENCHMARK(BM_TcscEmtModule1s)->Unit(benchmark::kMillisecond);

@@ -185,6 +185,7 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
   opt.atol = sim_spec.atol;
   opt.max_step = sim_spec.max_step;
   opt.max_num_steps = sim_spec.max_num_steps;
+  opt.max_order = static_cast<int>(sim_spec.max_order);
   opt.record_dt = spec.record.dt;
   engine::Simulator sim(sys, opt);
   engine::Observer obs = rec->observer();

@@ -89,6 +89,14 @@ class Component {
   virtual bool on_root(int /*i*/, int /*direction*/, double /*t*/, double* /*y*/, double* /*yp*/) {
     return false;
   }
+  // Whether a mode change at root i keeps the point consistent, so that the engine restarts IDA
+  // without a consistent-initialisation solve (IDACalcIC): y stays continuous, and the residual
+  // of every changed equation stays zero, because either the two modes agree where the root
+  // falls (a limit engages where the signal equals it) or on_root writes the jump of y' itself
+  // (a reactor current's derivative when its valve fires). Only differential equations and
+  // equations whose two modes agree at the root qualify. The engine checks the claim (the
+  // residual must not move) and falls back to the solve, counting it (RunStats).
+  virtual bool root_keeps_consistency(int /*i*/) const { return false; }
   // After re-initialisation: re-check modes against the new consistent point (e.g. a limiter that
   // the jump pushed back inside its band). Returns true if a mode changed.
   virtual bool settle_modes(double /*t*/, const double* /*y*/, const double* /*yp*/) { return false; }

@@ -94,6 +94,16 @@ struct NonWindup : LimitModes {
     return mode != old;
   }
   bool held() const { return mode != Lim::Free; }
+  // After on_root engaged the limit: the state exactly on it, with the held block's derivative
+  // (0: the lag held on its limit, T x' = limit - x = 0), so the residual stays zero and the
+  // engine restarts without a consistent-initialisation solve (Component::root_keeps_consistency).
+  // Releasing needs nothing: it happens where the unclamped derivative is zero, which both modes
+  // then give.
+  void hold_on_limit(double& x, double& xp, double hi, double lo) const {
+    if (!held()) return;
+    x = limit(hi, lo);
+    xp = 0.0;
+  }
   double limit(double hi, double lo) const { return mode == Lim::High ? hi : lo; }
 };
 

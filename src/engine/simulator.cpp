@@ -182,6 +182,7 @@ struct Simulator::Impl {
       check(IDASetLinearSolver(mem, LS, A), "IDASetLinearSolver");
       check(IDASetJacFn(mem, jac_fn), "IDASetJacFn");
       if (opt.max_step > 0) check(IDASetMaxStep(mem, opt.max_step), "IDASetMaxStep");
+      check(IDASetMaxOrd(mem, opt.max_order), "IDASetMaxOrd");
       check(IDASetMaxNumSteps(mem, opt.max_num_steps), "IDASetMaxNumSteps");
       // A switching event can move the network solution far (a line trip that islands an area):
       // give the consistent-initialisation Newton more room than IDA's defaults (10/4/5).
@@ -252,10 +253,16 @@ struct Simulator::Impl {
   // back. So the residual is compared before and after the event; if no row moved by more than
   // a thousandth of its variable's tolerance, the first step is chosen from the second
   // derivative before the event instead, for the order-1 step IDA restarts with (local error
-  // h^2/2 ||y''|| = 1/4 of the tolerance), never above the last step taken. The consistent
-  // initialisation still runs: the interpolated point at a root is not consistent to the
-  // tolerance (its residual reached 2e3 tolerances on the IEEE 12-bus case), and IDA cannot
-  // start from it.
+  // h^2/2 ||y''|| = 1/4 of the tolerance), never above the last step taken.
+  //
+  // Cheap restarts. The interpolated point at a root is not consistent to the tolerance (its
+  // residual reached 2e3 tolerances on the IEEE 12-bus case), so after a general event the
+  // consistent initialisation runs. But where every component whose mode changed declares the
+  // change consistent (Component::root_keeps_consistency: y continuous, y' jump written), and no
+  // residual row is further from zero after the event than IDA's own solution had it before,
+  // IDA restarts from that point without IDACalcIC: it is as consistent as the solution IDA
+  // accepted, and IDA's first corrector removes what is left. A claim the residual contradicts
+  // falls back to IDACalcIC and is counted (RunStats::consistency_fallbacks).
   std::vector<double> f_before, f_after;
   N_Vector work = nullptr;  // weights, then y''
 
@@ -264,15 +271,28 @@ struct Simulator::Impl {
     sys.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), f_before.data());
   }
 
-  bool still_consistent(double t) {
+  // After the event: unmoved = no row of the residual moved by more than a thousandth of its
+  // variable's tolerance; no_worse = no row got further from zero than that (an event may bring a
+  // row back to zero, e.g. a reactor current blocked at its zero, whose interpolated derivative
+  // had left the conducting equation 2e-5 off).
+  struct AfterEvent {
+    bool unmoved = true, no_worse = true;
+  };
+  AfterEvent compare_residual(double t) {
     f_after.resize(sys.size());
     sys.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), f_after.data());
     const double* yv = N_VGetArrayPointer(y);
     const double* atol = N_VGetArrayPointer(abstol);
-    for (int i = 0; i < sys.size(); ++i)
-      if (!(std::fabs(f_after[i] - f_before[i]) <= 1e-3 * (opt.rtol * std::fabs(yv[i]) + atol[i])))
-        return false;
-    return true;
+    AfterEvent a;
+    for (int i = 0; i < sys.size(); ++i) {
+      const double tol = 1e-3 * (opt.rtol * std::fabs(yv[i]) + atol[i]);
+      if (!(std::fabs(f_after[i] - f_before[i]) <= tol)) a.unmoved = false;
+      if (!(std::fabs(f_after[i]) <= std::fabs(f_before[i]) + tol)) {
+        a.no_worse = false;
+        break;
+      }
+    }
+    return a;
   }
 
   // Before the event's re-initialisation (IDA's history still describes the solution up to t).
@@ -366,11 +386,15 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
   record(t0);
   double t_event = m.sys.next_event_time(t);
   std::vector<int> rootsfound(std::max(1, m.sys.num_roots()));
+  std::vector<int> root_owners;  // components whose roots fired at this root return
 
   // After an event changed the equations: re-initialise, make consistent, re-check modes.
   std::vector<double> y_event(yv.size()), yp_event(ypv.size());
   // h_smooth: the first step for a continuous mode change (0: none, or not a root event).
-  auto restart = [&](double te, double h_smooth) -> bool {
+  // claims_consistent: every changed component declared its mode change consistent
+  // (Component::root_keeps_consistency); owners: the components whose roots fired.
+  auto restart = [&](double te, double h_smooth, bool claims_consistent,
+                     const std::vector<int>* owners) -> bool {
     bool relaxed = false;
     m.store(y_event, yp_event);
     double t_next = std::min({t_end, m.sys.next_event_time(te), t0 + (k_rec)*dt});
@@ -383,9 +407,15 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
     }
     for (int pass = 0; pass < m.opt.max_mode_iterations; ++pass) {
       m.init_ida(te);
-      const bool smooth = pass == 0 && h_smooth > 0 && m.still_consistent(te);
-      std::string err = m.calc_ic(te, t_next);
-      if (err.empty() && smooth) m.check(IDASetInitStep(m.mem, h_smooth), "IDASetInitStep");
+      Impl::AfterEvent after{false, false};
+      if (pass == 0 && (h_smooth > 0 || claims_consistent)) after = m.compare_residual(te);
+      const bool unmoved = after.unmoved;
+      const bool cheap = claims_consistent && after.no_worse;
+      if (pass == 0 && claims_consistent)
+        ++(cheap ? m.stats.cheap_restarts : m.stats.consistency_fallbacks);
+      std::string err = cheap ? std::string() : m.calc_ic(te, t_next);
+      if (err.empty() && unmoved && h_smooth > 0)
+        m.check(IDASetInitStep(m.mem, h_smooth), "IDASetInitStep");
       // Staged recovery (after Dynawo): once, retry from the pre-event point with every
       // component in its most solvable mode, e.g. loads at constant impedance.
       if (!err.empty() && !relaxed) {
@@ -404,7 +434,13 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
                         te, err, m.residual_summary(te));
         return false;
       }
-      if (!m.sys.settle_modes(te, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp))) return true;
+      // After a restart without the solve, y is where it was and only the owners' y' moved: no
+      // other component's mode can have changed.
+      const double* yy = N_VGetArrayPointer(m.y);
+      const double* yyp = N_VGetArrayPointer(m.yp);
+      const bool moved = cheap && owners ? m.sys.settle_modes(te, yy, yyp, *owners)
+                                         : m.sys.settle_modes(te, yy, yyp);
+      if (!moved) return true;
     }
     res.ok = false;
     res.t_reached = te;
@@ -442,7 +478,12 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       const double tout = std::min(t_rec, t_stop);
       double tret = t;
       const int flag = IDASolve(m.mem, tout, &tret, m.y, m.yp, IDA_ONE_STEP);
-      if (flag >= 0) interpolate_records(tret);
+      if (flag >= 0) {
+        int order = 0;
+        if (IDAGetLastOrder(m.mem, &order) == IDA_SUCCESS && order >= 0 && order <= 5)
+          ++m.stats.steps_at_order[order];
+        interpolate_records(tret);
+      }
       if (flag == IDA_SUCCESS && ++steps_since_output >= m.opt.max_num_steps &&
           !same_instant(tret, k_rec <= n_rec ? t0 + k_rec * dt : t_end)) {
         res.ok = false;
@@ -474,17 +515,24 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
         record(t);  // the state just before the jump
         m.residual_before_event(t);
         const double h_smooth = m.first_order_step(t);
-        bool changed = false;
+        bool changed = false, consistent = true;
+        root_owners.clear();
         for (int i = 0; i < m.sys.num_roots(); ++i)
-          if (rootsfound[i] != 0)
-            changed = m.sys.on_root(i, rootsfound[i], t, N_VGetArrayPointer(m.y),
-                                    N_VGetArrayPointer(m.yp)) ||
-                      changed;
+          if (rootsfound[i] != 0) {
+            const int owner = m.sys.root_owner(i);
+            if (std::find(root_owners.begin(), root_owners.end(), owner) == root_owners.end())
+              root_owners.push_back(owner);
+            if (m.sys.on_root(i, rootsfound[i], t, N_VGetArrayPointer(m.y),
+                              N_VGetArrayPointer(m.yp))) {
+              changed = true;
+              consistent = consistent && m.sys.root_keeps_consistency(i);
+            }
+          }
         ++m.stats.root_events;
         // A mode change may schedule a timed action (e.g. a valve firing a set delay later).
         t_event = m.sys.next_event_time(t);
         if (changed) {
-          if (!restart(t, h_smooth)) break;
+          if (!restart(t, h_smooth, consistent, &root_owners)) break;
           record(t);
         }
         if (same_instant(t, t_rec_now)) ++k_rec;
@@ -509,7 +557,7 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
             m.sys.on_time_event(t, N_VGetArrayPointer(m.y), N_VGetArrayPointer(m.yp));
         t_event = m.sys.next_event_time(t);
         if (changed) {
-          if (!restart(t, 0.0)) break;
+          if (!restart(t, 0.0, false, nullptr)) break;
           record(t);
         }
       }

@@ -1,7 +1,9 @@
 // Simulator: SUNDIALS IDA with the KLU sparse direct solver and the system's exact Jacobian.
 // Timed events are hit exactly (IDASetStopTime), state events by IDA's root finder with a
 // crossing direction; after any change of equations: IDAReInit + IDACalcIC, then the modes are
-// re-checked against the new consistent point (bounded loop), as Dynawo and GridKit do.
+// re-checked against the new consistent point (bounded loop), as Dynawo and GridKit do. A root
+// event whose components declare it consistent (Component::root_keeps_consistency) restarts
+// without IDACalcIC once the residual confirms it (simulator.cpp, "Cheap restarts").
 #pragma once
 
 #include <functional>
@@ -22,6 +24,10 @@ struct SolverOptions {
   // IDA's limit on internal steps between two outputs (record instants, events); IDA's own
   // default of 500 is far too low for a small max_step or a fine EMT step.
   long max_num_steps = 100000;
+  // Highest BDF order IDA may use (1..5). IDA's 5 is kept everywhere: on the EMT network, whose
+  // line-charging modes (kHz, 0.06 % damped) do sit in the instability lobes of BDF3 and BDF4,
+  // a lower maximum takes more steps, not fewer (docs/design.md, "EMT step size").
+  int max_order = 5;
 };
 
 struct RunStats {
@@ -36,6 +42,9 @@ struct RunStats {
   long root_events = 0;
   long reinits = 0;
   long consistency_solves = 0;  // IDACalcIC calls
+  long cheap_restarts = 0;       // restarts after a root event without IDACalcIC (claim held)
+  long consistency_fallbacks = 0;  // root events claimed consistent whose residual moved
+  long steps_at_order[6] = {};   // steps taken with BDF order k (IDAGetLastOrder after each)
   long factorised_entries = 0;   // Jacobian entries KLU factorises (those ever nonzero), at the end
   long pattern_entries = 0;      // entries of the system's declared pattern
 };

@@ -153,17 +153,34 @@ std::vector<int> System::root_directions() const {
   return d;
 }
 
-bool System::on_root(int i, int direction, double t, double* y, double* yp) {
+int System::root_owner(int i) const {
   // root_offset_ is non-decreasing: the owner is the last component starting at or before i.
   auto it = std::upper_bound(root_offset_.begin(), root_offset_.end(), i);
-  size_t c = static_cast<size_t>(it - root_offset_.begin()) - 1;
+  int c = static_cast<int>(it - root_offset_.begin()) - 1;
   while (comps_[c]->num_roots() == 0) --c;  // skip root-less components sharing the offset
+  return c;
+}
+
+bool System::on_root(int i, int direction, double t, double* y, double* yp) {
+  const int c = root_owner(i);
   return comps_[c]->on_root(i - root_offset_[c], direction, t, y, yp);
+}
+
+bool System::root_keeps_consistency(int i) const {
+  const int c = root_owner(i);
+  return comps_[c]->root_keeps_consistency(i - root_offset_[c]);
 }
 
 bool System::settle_modes(double t, const double* y, const double* yp) {
   bool changed = false;
   for (auto& c : comps_) changed = c->settle_modes(t, y, yp) || changed;
+  return changed;
+}
+
+bool System::settle_modes(double t, const double* y, const double* yp,
+                          const std::vector<int>& owners) {
+  bool changed = false;
+  for (int c : owners) changed = comps_[c]->settle_modes(t, y, yp) || changed;
   return changed;
 }
 

@@ -66,7 +66,12 @@ class System {
   std::vector<int> root_directions() const;
   // Dispatches root i of the concatenation to its component; returns true if equations changed.
   bool on_root(int i, int direction, double t, double* y, double* yp);
+  int root_owner(int i) const;  // index of the component root i of the concatenation belongs to
+  // The owner's root_keeps_consistency for root i (component.hpp).
+  bool root_keeps_consistency(int i) const;
   bool settle_modes(double t, const double* y, const double* yp);
+  // Only the components `owners` (indices into components()).
+  bool settle_modes(double t, const double* y, const double* yp, const std::vector<int>& owners);
   bool relax_for_consistency(double t, const double* y, const double* yp);
   double next_event_time(double t) const;
   bool on_time_event(double t, double* y, double* yp);

@@ -263,6 +263,7 @@ struct SimulationSpec {
   double rtol = 1e-6, atol = 1e-8;
   double max_step = 0.0;  // s, 0 = solver's choice
   long max_num_steps = 100000;
+  long max_order = 5;  // highest BDF order (engine::SolverOptions::max_order)
   long seed = 1;
   SourceLoc where;
   template <class V> void fields(V& v) {
@@ -273,6 +274,7 @@ struct SimulationSpec {
     v.num("atol", atol, {.def = 1e-8, .min = 1e-14, .max = 1e-1, .doc = "IDA absolute tolerance"});
     v.num("max_step", max_step, {.def = 0.0, .min = 0, .doc = "largest solver step, s (0 = unlimited)"});
     v.integer("max_num_steps", max_num_steps, {.def = 100000, .min = 1, .doc = "most IDA internal steps between two outputs (record instants, events) before the run stops with IDA_TOO_MUCH_WORK"});
+    v.integer("max_order", max_order, {.def = 5, .min = 1, .max = 5, .doc = "highest BDF order IDA may use; 5 (IDA's) takes the fewest steps on the phasor and the EMT cases (measured, docs/design.md)"});
     v.integer("seed", seed, {.def = 1, .min = 0, .doc = "seed of every random source in the case"});
   }
 };

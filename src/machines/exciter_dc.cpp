@@ -135,13 +135,11 @@ int ExciterDC::root_direction(int i) const {
   return i == 0 ? vr_st_.dir_hi() : vr_st_.dir_lo();
 }
 
-bool ExciterDC::on_root(int i, int dir, double, double* y, double*) {
+bool ExciterDC::on_root(int i, int dir, double, double* y, double* yp) {
   if (!TA_dyn()) return vr_st_.on_root(i, dir);
   if (!vr_nw_.on_root(i, dir)) return false;
-  if (vr_nw_.held()) {  // exactly on the limit
-    const auto s = sig_at(y);
-    y[var_[VR]] = vr_nw_.mode == Lim::High ? s.hi : s.lo;
-  }
+  const auto s = sig_at(y);
+  vr_nw_.hold_on_limit(y[var_[VR]], yp[var_[VR]], s.hi, s.lo);  // exactly on the limit
   return true;
 }
 

@@ -79,6 +79,8 @@ class ExciterDC : public engine::Block<ExciterDC, 8, 5> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // Its limits switch where both modes agree (engine/limiter.hpp): no consistent initialisation.
+  bool root_keeps_consistency(int) const override { return true; }
   bool settle_modes(double t, const double* y, const double* yp) override;
   double next_event_time(double t) const override { return steps_.next_after(t); }
   bool on_time_event(double t, double* y, double* yp) override;

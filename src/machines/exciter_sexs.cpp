@@ -81,10 +81,10 @@ int ExciterSEXS::root_direction(int i) const {
   return i == 0 ? efd_st_.dir_hi() : efd_st_.dir_lo();
 }
 
-bool ExciterSEXS::on_root(int i, int dir, double, double* y, double*) {
+bool ExciterSEXS::on_root(int i, int dir, double, double* y, double* yp) {
   if (!TE_dyn()) return efd_st_.on_root(i, dir);
   if (!efd_nw_.on_root(i, dir)) return false;
-  if (efd_nw_.held()) y[var_[EFD]] = efd_nw_.limit(p_.EMAX, p_.EMIN);  // exactly on the limit
+  efd_nw_.hold_on_limit(y[var_[EFD]], yp[var_[EFD]], p_.EMAX, p_.EMIN);  // exactly on the limit
   return true;
 }
 

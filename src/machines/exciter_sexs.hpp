@@ -43,6 +43,8 @@ class ExciterSEXS : public engine::Block<ExciterSEXS, 5, 2> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // Its field voltage limit switches where both modes agree (engine/limiter.hpp).
+  bool root_keeps_consistency(int) const override { return true; }
   bool settle_modes(double t, const double* y, const double* yp) override;
   double next_event_time(double t) const override { return steps_.next_after(t); }
   bool on_time_event(double t, double* y, double* yp) override;

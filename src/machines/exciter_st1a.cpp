@@ -112,7 +112,7 @@ int ExciterST1A::root_direction(int i) const {
   }
 }
 
-bool ExciterST1A::on_root(int i, int dir, double, double* y, double*) {
+bool ExciterST1A::on_root(int i, int dir, double, double* y, double* yp) {
   switch (i) {
     case 0:
     case 1: return vi_.on_root(i, dir);
@@ -120,7 +120,7 @@ bool ExciterST1A::on_root(int i, int dir, double, double* y, double*) {
     case 3:
       if (!TA_dyn()) return va_st_.on_root(i - 2, dir);
       if (!va_nw_.on_root(i - 2, dir)) return false;
-      if (va_nw_.held()) y[var_[VA]] = va_nw_.limit(p_.VAmax, p_.VAmin);  // exactly on the limit
+      va_nw_.hold_on_limit(y[var_[VA]], yp[var_[VA]], p_.VAmax, p_.VAmin);  // exactly on the limit
       return true;
     case 4: {
       const bool was = klr_on_;

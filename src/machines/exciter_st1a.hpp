@@ -72,6 +72,10 @@ class ExciterST1A : public engine::Block<ExciterST1A, 9, 6> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // The clamps and the non-windup VA limit switch where both modes agree (engine/limiter.hpp),
+  // the field current limiter where ifd = ILR, at which its term is zero: no consistent
+  // initialisation after any of its roots.
+  bool root_keeps_consistency(int) const override { return true; }
   bool settle_modes(double t, const double* y, const double* yp) override;
   double next_event_time(double t) const override;
   bool on_time_event(double t, double* y, double* yp) override;

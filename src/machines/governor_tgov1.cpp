@@ -67,10 +67,10 @@ int GovernorTgov1::root_direction(int i) const {
   return i == 0 ? valve_st_.dir_hi() : valve_st_.dir_lo();
 }
 
-bool GovernorTgov1::on_root(int i, int dir, double, double* y, double*) {
+bool GovernorTgov1::on_root(int i, int dir, double, double* y, double* yp) {
   if (!valve_dyn()) return valve_st_.on_root(i, dir);
   if (!valve_nw_.on_root(i, dir)) return false;
-  if (valve_nw_.held()) y[var_[X1]] = valve_nw_.limit(p_.VMAX, p_.VMIN);  // exactly on the limit
+  valve_nw_.hold_on_limit(y[var_[X1]], yp[var_[X1]], p_.VMAX, p_.VMIN);  // exactly on the limit
   return true;
 }
 

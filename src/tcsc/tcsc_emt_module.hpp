@@ -57,6 +57,9 @@ class TcscEmtModule : public engine::Block<TcscEmtModule, 3, 2> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override { return i == 1 ? valve_.turn_off_direction() : 0; }
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // Both events change only the reactor's differential equation and on_root writes its y' jump
+  // (firing: i_L' = v_C / L; turn-off: i_L = i_L' = 0 at the zero): no consistent initialisation.
+  bool root_keeps_consistency(int) const override { return true; }
 
   void signal_names(std::vector<std::string>& names) const override;
   void signals(double t, const double* y, const double* yp, double* out) const override;
