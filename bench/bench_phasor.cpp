@@ -114,6 +114,8 @@ void time_runs(benchmark::State& state, const io::CaseSpec& spec) {
   state.counters["root_events"] = static_cast<double>(stats.root_events);
   state.counters["restarts"] = static_cast<double>(stats.reinits);
   state.counters["calc_ic"] = static_cast<double>(stats.consistency_solves);
+  state.counters["cheap_restarts"] = static_cast<double>(stats.cheap_restarts);
+  state.counters["fallbacks"] = static_cast<double>(stats.consistency_fallbacks);
   state.counters["klu_entries"] = static_cast<double>(stats.factorised_entries);
   state.counters["pattern_entries"] = static_cast<double>(stats.pattern_entries);
 
@@ -130,6 +132,18 @@ void time_runs(benchmark::State& state, const io::CaseSpec& spec) {
   state.counters["max_ddelta_deg"] =
       max_difference(def.series, ref.series, opt.record_dt, "delta_deg");
   state.counters["max_dp_mw"] = max_difference(def.series, ref.series, opt.record_dt, "p_mw");
+  // What the restarts without IDACalcIC changed: the same run with every restart solving.
+  auto solving = opt;
+  solving.cheap_restarts = false;
+  const auto full = run_case(spec, solving, kCompared);
+  if (!full.result.ok) {
+    state.SkipWithError("run with solving restarts failed");
+    return;
+  }
+  state.counters["vs_solving_ddelta_deg"] =
+      max_difference(def.series, full.series, opt.record_dt, "delta_deg");
+  state.counters["vs_solving_dp_mw"] = max_difference(def.series, full.series, opt.record_dt, "p_mw");
+  state.counters["solving_steps"] = static_cast<double>(full.result.stats.steps);
 }
 
 void BM_KundurFault20s(benchmark::State& state) {

@@ -30,7 +30,7 @@ io::CaseSpec scale_case(int k) {
   return io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/psse/" + kCases[k]);
 }
 
-void BM_ScaleFault(benchmark::State& state) {
+void scale_fault(benchmark::State& state, bool cheap_restarts) {
   const io::CaseSpec spec = scale_case(static_cast<int>(state.range(0)));
   state.SetLabel(spec.name);
   engine::SolverOptions opt;
@@ -40,6 +40,7 @@ void BM_ScaleFault(benchmark::State& state) {
   opt.max_num_steps = spec.simulation.max_num_steps;
   opt.max_order = static_cast<int>(spec.simulation.max_order);
   opt.record_dt = spec.record.dt;
+  opt.cheap_restarts = cheap_restarts;
   engine::RunStats stats;
   double wall = 0, cpu = 0;  // on a shared machine the process CPU time is the steadier figure
   std::size_t n = 0;
@@ -77,7 +78,15 @@ void BM_ScaleFault(benchmark::State& state) {
   state.counters["wall_per_step_var_ns"] =
       1e9 * per_step / static_cast<double>(std::max<std::size_t>(1, n));
 }
+void BM_ScaleFault(benchmark::State& state) { scale_fault(state, true); }
 BENCHMARK(BM_ScaleFault)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
+// The same with every restart solving for consistency (SolverOptions::cheap_restarts = false):
+// what the restarts without IDACalcIC save.
+void BM_ScaleFaultSolvingRestarts(benchmark::State& state) { scale_fault(state, false); }
+BENCHMARK(BM_ScaleFaultSolvingRestarts)
+    ->DenseRange(0, 3)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_ScaleEig(benchmark::State& state) {
   const io::CaseSpec spec = scale_case(static_cast<int>(state.range(0)));

@@ -410,8 +410,8 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       Impl::AfterEvent after{false, false};
       if (pass == 0 && (h_smooth > 0 || claims_consistent)) after = m.compare_residual(te);
       const bool unmoved = after.unmoved;
-      const bool cheap = claims_consistent && after.no_worse;
-      if (pass == 0 && claims_consistent)
+      const bool cheap = m.opt.cheap_restarts && claims_consistent && after.no_worse;
+      if (pass == 0 && claims_consistent && m.opt.cheap_restarts)
         ++(cheap ? m.stats.cheap_restarts : m.stats.consistency_fallbacks);
       std::string err = cheap ? std::string() : m.calc_ic(te, t_next);
       if (err.empty() && unmoved && h_smooth > 0)

@@ -56,12 +56,12 @@ class Bouncer : public Block<Bouncer, 2, 2> {
   double slope_ = 1.0;
 };
 
-struct Run {
+struct BounceRun {
   RunResult res;
   double worst = 0;  // largest |x - triangle| and |z - 2 x| over the records
 };
 
-Run run(bool writes_jump) {
+BounceRun run_bouncer(bool writes_jump) {
   System sys;
   sys.emplace<Bouncer>(writes_jump);
   sys.finalise();
@@ -72,7 +72,7 @@ Run run(bool writes_jump) {
   o.atol = 1e-10;
   o.record_dt = 0.05;
   Simulator sim(sys, o);
-  Run r;
+  BounceRun r;
   Observer obs;
   obs.record = [&](double t, const double* yy, const double*) {
     r.worst = std::max({r.worst, std::fabs(yy[0] - Bouncer::exact(t)), std::fabs(yy[1] - 2 * yy[0])});
@@ -84,7 +84,7 @@ Run run(bool writes_jump) {
 }  // namespace
 
 TEST(CheapRestart, ADeclaredConsistentEventRestartsWithoutTheSolve) {
-  const Run r = run(true);
+  const BounceRun r = run_bouncer(true);
   ASSERT_TRUE(r.res.ok) << r.res.message;
   EXPECT_EQ(r.res.stats.root_events, 5);  // x reaches 1, 0, 1, 0, 1 at t = 1 ... 5
   EXPECT_EQ(r.res.stats.cheap_restarts, 5);
@@ -94,7 +94,7 @@ TEST(CheapRestart, ADeclaredConsistentEventRestartsWithoutTheSolve) {
 }
 
 TEST(CheapRestart, AClaimTheResidualContradictsFallsBackToTheSolve) {
-  const Run r = run(false);
+  const BounceRun r = run_bouncer(false);
   ASSERT_TRUE(r.res.ok) << r.res.message;
   EXPECT_EQ(r.res.stats.root_events, 5);
   EXPECT_EQ(r.res.stats.cheap_restarts, 0);
