@@ -8,8 +8,13 @@
 //
 //   build/bench/tcsim_bench --benchmark_filter=EmtKundurHold
 //
-// BM_EmtKundurNetworkModes lists the network's fastest and least damped modes (tcsim eig's
-// linearisation; the network is linear, so any instant will do).
+// BM_EmtKundurNetworkModes gives the network's fastest and least damped modes (tcsim eig's
+// linearisation; the network is linear, so any instant will do); TCSIM_LIST_MODES=1 prints all.
+//
+// Measured (Dec 2026, load average 5-7 on the 2 cores; steps do not depend on the load): steps
+// per cycle 8448, 1607, 3744, 1937, 1128 for maximum orders 1-5 at rtol 1e-6; 7532 (order 2)
+// and 1114 (order 5) at rtol 1e-8. Modes: 4.87 kHz the fastest, 4.67 kHz 0.064 % damped the
+// least. Why, and why the maximum order stays 5: docs/design.md, "EMT step size".
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
