@@ -8,9 +8,9 @@
 // are seconds long. State the load (`uptime`) with any number quoted from here.
 //
 // Restarts without IDACalcIC (BM_ScaleFault against BM_ScaleFaultSolvingRestarts), NPCC, Dec
-// 2026, load average 5: 62 -> 14 consistency solves (34 restarts without), 2 715 -> 2 442
-// steps, 645 -> 462 Jacobians, 0.342 -> 0.302 s CPU (29 -> 33x real time on CPU time); under
-// callgrind 1.64e9 instructions in Simulator::run (1.86e9 with main's build before the change). The rest is per step (KLU solves
+// 2026, load average 5-7: 62 -> 14 consistency solves (34 restarts without), 2 715 -> 2 233
+// steps, 645 -> 308 Jacobians, 0.34 -> 0.30-0.35 s CPU (about 30x real time on CPU time either
+// way at this load). The rest is per step (KLU solves
 // and refactorisations, residuals, Jacobians): the 100x goal needs fewer or cheaper steps.
 //
 //   build/bench/tcsim_bench --benchmark_filter=Scale

@@ -4,9 +4,10 @@
 // the EMT speed of a network with many valves (issue 9: every event restarts IDA).
 //
 // Restarts without IDACalcIC (TcscEmtModule::root_keeps_consistency), Dec 2026, load average
-// 4-7: 240 events, 240 restarts, 0 consistency solves (240 before), 15 256 steps (14 775),
-// 2 176 Jacobians (2 776), 14-15 ms CPU per simulated second either way: the solve was never
-// the cost, the order-1 climb after each IDAReInit is (docs/design.md, "Measured cost").
+// 4-7: 240 events, 240 restarts, 0 consistency solves (240 before), 13 459 steps (14 775),
+// 1 456 Jacobians (2 776), 14-17 ms CPU per simulated second before and after (the load moves
+// it more): the solve was never the cost, the order-1 climb after each IDAReInit is
+// (docs/design.md, "Measured cost").
 #include <benchmark/benchmark.h>
 
 #include "tcsc/tcsc_emt_bench.hpp"
