@@ -8,6 +8,11 @@
 // terminal-voltage meter added meas.<bus>.vt; before it 0.0168 deg, 0.0183 MW, 2042 steps; IDA's
 // one-step mode left every step and result as it was). Median real-time factor 1098-1108x wall
 // (load average 1.3-1.4, 2 cores) and 815-904x while the load decayed from 2.2.
+// Restarts without IDACalcIC (vs_solving_*: the same run with every restart solving), Dec 2026:
+// Kundur fault 0 / 0 (same 2235 steps); three-area A 6e-5 deg / 1.5e-3 MW, with the pole-shift
+// controller 0.024 deg / 0.098 MW (its own difference to the tight run is 22 deg / 80 MW, as
+// before the change: that case is that sensitive to the tolerance); NPCC 8.3e-4 deg / 0.045 MW
+// against 1.3e-3 deg / 0.061 MW to the tight run.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -161,6 +166,13 @@ void BM_ThreeAreaA20s(benchmark::State& state) {
   time_runs(state, spec);
 }
 BENCHMARK(BM_ThreeAreaA20s)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// NPCC 140-bus fault case (bench_scale.cpp times it against size): here for its accuracy and
+// for what the restarts without IDACalcIC change in its results (vs_solving_*).
+void BM_NpccFault10s(benchmark::State& state) {
+  time_runs(state, io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/psse/npcc_fault.yaml"));
+}
+BENCHMARK(BM_NpccFault10s)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_KundurEig(benchmark::State& state) {
   const auto spec = kundur("st1a.yaml");
