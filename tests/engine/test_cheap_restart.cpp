@@ -75,7 +75,8 @@ BounceRun run_bouncer(bool writes_jump) {
   BounceRun r;
   Observer obs;
   obs.record = [&](double t, const double* yy, const double*) {
-    r.worst = std::max({r.worst, std::fabs(yy[0] - Bouncer::exact(t)), std::fabs(yy[1] - 2 * yy[0])});
+    r.worst =
+        std::max({r.worst, std::fabs(yy[0] - Bouncer::exact(t)), std::fabs(yy[1] - 2 * yy[0])});
   };
   r.res = sim.run(0.0, 5.5, y, yp, obs);
   return r;

@@ -104,7 +104,7 @@ TEST(LimiterRestarts, EveryLimitEventOfARunRestartsWithoutTheSolve) {
   const double t_hit = t1 + p.TA * std::log((target - vr0) / (target - p.VRMAX));
   for (std::size_t k = 0; k < run.trace.t.size(); ++k) {
     const double t = run.trace.t[k];
-    const double want = t < t1 ? vr0
+    const double want = t < t1      ? vr0
                         : t < t_hit ? target + (vr0 - target) * std::exp(-(t - t1) / p.TA)
                                     : p.VRMAX;
     EXPECT_NEAR(run.trace.y[k][vr], want, 1e-6) << "t = " << t;
