@@ -7,6 +7,12 @@
 // grows with the number of variables. One iteration each: the machine is shared, and the runs
 // are seconds long. State the load (`uptime`) with any number quoted from here.
 //
+// Restarts without IDACalcIC (BM_ScaleFault against BM_ScaleFaultSolvingRestarts), NPCC, Dec
+// 2026, load average 5-7: 62 -> 14 consistency solves (34 restarts without), 2 715 -> 2 233
+// steps, 645 -> 308 Jacobians, 0.34 -> 0.30-0.35 s CPU (about 30x real time on CPU time either
+// way at this load). The rest is per step (KLU solves
+// and refactorisations, residuals, Jacobians): the 100x goal needs fewer or cheaper steps.
+//
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
 
@@ -30,7 +36,7 @@ io::CaseSpec scale_case(int k) {
   return io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/psse/" + kCases[k]);
 }
 
-void BM_ScaleFault(benchmark::State& state) {
+void scale_fault(benchmark::State& state, bool cheap_restarts) {
   const io::CaseSpec spec = scale_case(static_cast<int>(state.range(0)));
   state.SetLabel(spec.name);
   engine::SolverOptions opt;
@@ -38,7 +44,9 @@ void BM_ScaleFault(benchmark::State& state) {
   opt.atol = spec.simulation.atol;
   opt.max_step = spec.simulation.max_step;
   opt.max_num_steps = spec.simulation.max_num_steps;
+  opt.max_order = static_cast<int>(spec.simulation.max_order);
   opt.record_dt = spec.record.dt;
+  opt.cheap_restarts = cheap_restarts;
   engine::RunStats stats;
   double wall = 0, cpu = 0;  // on a shared machine the process CPU time is the steadier figure
   std::size_t n = 0;
@@ -64,13 +72,27 @@ void BM_ScaleFault(benchmark::State& state) {
   state.counters["res_evals"] = static_cast<double>(stats.residual_evals);
   state.counters["jac_evals"] = static_cast<double>(stats.jacobian_evals);
   state.counters["factorisations"] = static_cast<double>(stats.linear_setups);
+  state.counters["root_events"] = static_cast<double>(stats.root_events);
+  state.counters["time_events"] = static_cast<double>(stats.time_events);
+  state.counters["reinits"] = static_cast<double>(stats.reinits);
+  state.counters["consistency_solves"] = static_cast<double>(stats.consistency_solves);
+  state.counters["cheap_restarts"] = static_cast<double>(stats.cheap_restarts);
+  state.counters["fallbacks"] = static_cast<double>(stats.consistency_fallbacks);
   state.counters["klu_entries"] = static_cast<double>(stats.factorised_entries);
   const double per_step = wall / iters / static_cast<double>(std::max(1L, stats.steps));
   state.counters["wall_per_step_us"] = 1e6 * per_step;
   state.counters["wall_per_step_var_ns"] =
       1e9 * per_step / static_cast<double>(std::max<std::size_t>(1, n));
 }
+void BM_ScaleFault(benchmark::State& state) { scale_fault(state, true); }
 BENCHMARK(BM_ScaleFault)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
+// The same with every restart solving for consistency (SolverOptions::cheap_restarts = false):
+// what the restarts without IDACalcIC save.
+void BM_ScaleFaultSolvingRestarts(benchmark::State& state) { scale_fault(state, false); }
+BENCHMARK(BM_ScaleFaultSolvingRestarts)
+    ->DenseRange(0, 3)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_ScaleEig(benchmark::State& state) {
   const io::CaseSpec spec = scale_case(static_cast<int>(state.range(0)));
