@@ -14,6 +14,9 @@
 #include "control/signal_sum.hpp"
 #include "grid/branch_meter.hpp"
 #include "grid/bus_fault.hpp"
+#include "grid/emt_branch_meter.hpp"
+#include "grid/emt_line.hpp"
+#include "grid/emt_network.hpp"
 #include "grid/fault_equivalent.hpp"
 #include "grid/faulted_line.hpp"
 #include "grid/phasor_branch.hpp"
@@ -22,6 +25,7 @@
 #include "grid/phasor_shunt.hpp"
 #include "grid/sequence_network.hpp"
 #include "io/input_error.hpp"
+#include "machines/sync_machine.hpp"
 #include "tcsc/tcsc_phasor.hpp"
 
 namespace tcsim::app {
@@ -215,6 +219,36 @@ void add_meters(const io::CaseSpec& spec, engine::System& sys, const Registry& r
   }
 }
 
+// EMT: a controller measuring a line flow gets an EmtBranchPowerMeter (line.<id>.p, the
+// instantaneous three-phase power at the from end); transformer flows have no EMT meter yet.
+void add_emt_meters(const io::CaseSpec& spec, const grid::Network& net, engine::System& sys) {
+  std::set<std::string> metered;
+  for (const auto& c : spec.controllers) {
+    if (c.type == "none" || c.input.empty()) continue;
+    for (const std::string& in : input_terms(c)) {
+      const auto dot1 = in.find('.'), dot2 = in.rfind('.');
+      if (dot1 == std::string::npos || dot2 == dot1 || in.substr(dot2) != ".p") continue;
+      const std::string kind = in.substr(0, dot1), id = in.substr(dot1 + 1, dot2 - dot1 - 1);
+      if (!net.branch_index.count(id)) continue;  // finalise names the unresolved input
+      const grid::Branch& br = net.branches[net.branch(id)];
+      if (kind == "xfmr" && br.kind == grid::Branch::Kind::Transformer)
+        bad(c.where, "input", fmt::format("'{}': a transformer flow has no EMT meter yet (line flows have)", in));
+      if (kind != "line" || br.kind != grid::Branch::Kind::Line || !metered.insert(id).second) continue;
+      // The parts of the line that leave its from bus: the line itself, or with a line_fault the
+      // near section of the faulted circuit and the healthy circuits (grid/emt_network.hpp).
+      std::vector<std::array<std::string, 3>> parts;
+      for (const std::string& part : {id, id + "@near"}) {
+        if (!sys.find_component("line." + part)) continue;
+        std::array<std::string, 3> i;
+        for (int p = 0; p < 3; ++p) i[p] = fmt::format("line.{}.i{}", part, grid::kPhaseNames[p]);
+        parts.push_back(i);
+      }
+      if (parts.empty()) continue;
+      sys.emplace<grid::EmtBranchPowerMeter>(id, net.buses[br.from].id, parts);
+    }
+  }
+}
+
 void add_controllers(const io::CaseSpec& spec, engine::System& sys) {
   for (const auto& c : spec.controllers) {
     if (c.input.empty() && c.type != "none") bad(c.where, "input", "required: the measured variable, e.g. gen.G1.omega");
@@ -316,14 +350,34 @@ Model build_model(const io::CaseSpec& spec) {
   Registry reg;
   const Actuators act = controller_actuators(spec);
   if (form == model::Formulation::Emt) {
+    // The EMT network starts in its periodic steady state at the power flow of its own
+    // positive-sequence equivalent (the chains' long-line correction, the strays): the machines
+    // are initialised from that power flow too, so the whole system starts consistent.
+    grid::EmtNetworkParams params = spec.simulation.emt;
+    params.generators = "external";
+    m.pf = grid::solve_power_flow(grid::emt_equivalent_network(spec, m.net, params));
     // The machines and their controls first: a phasor-only block is named before the network.
-    add_generators(spec, m.net, m.pf, sys, act.vs);
-    // >>> EMT network: grid::add_emt_network (branch emtgrid) builds the three-phase nodes
-    // >>> bus.<id>.va/vb/vc, branches, transformers, loads, shunts, the thyristor-level TCSCs and
-    // >>> the per-phase faults and breakers of the disturbances here; then branch meters,
-    // >>> controllers and set-point steps as below. Until it exists the formulation is refused.
-    bad(spec.simulation.where, "formulation",
-        "the EMT formulation is not available yet (no three-phase network); use 'phasor'");
+    GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, act.vs);
+    const grid::EmtNetworkInfo info = grid::add_emt_network(spec, m.net, m.pf, sys, params);
+    // A machine on a bus the network rotates (winding shifts left out of the case data) turns its
+    // Park angle by the same amount; its δ stays the power-flow frame's, as in phasor mode.
+    for (const auto& g : spec.generators)
+      if (auto* sm = dynamic_cast<machines::SyncMachineEmt*>(sys.find_component("gen." + g.id)))
+        sm->set_terminal_rotation(info.bus_rotation_rad[m.net.bus(g.bus)]);
+    // >>> TCSC EMT: the thyristor-level modules (tcsc::add_emt_tcsc, branch emttcsc) are added
+    // >>> here, three phases per module on the nodes of its from and to buses, driven by act.dkb.
+    for (const auto& tc : spec.tcscs)
+      bad(tc.where, "", fmt::format("TCSC '{}': the thyristor-level TCSC is not bound to the EMT network yet; "
+                                    "run the case in phasor", tc.id));
+    add_emt_meters(spec, m.net, sys);
+    add_controllers(spec, sys);
+    // The network's disturbances (faults, breakers, load switching) are devices of the EMT
+    // network (grid::add_emt_network); the set-point steps are the machines' controls'.
+    for (const auto& d : spec.disturbances)
+      if (d.type == "vref_step" || d.type == "pref_step") add_disturbance(d, spec, m.net, m.pf.v, points, sys, reg, gens);
+    finalise_with_locations(spec, sys);
+    sys.initialise(m.y0, m.yp0, /*t0=*/0.0);
+    return m;
   }
   add_phasor_network(spec, m, act, points, reg);
   GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, act.vs);

@@ -2,12 +2,11 @@
 
 namespace tcsim::grid {
 
-EmtBus::EmtBus(std::string id, std::complex<double> v0, double omega_b, double t0, bool capacitive,
+EmtBus::EmtBus(std::string id, std::complex<double> v0, double omega_b, bool capacitive,
                double g_stray_pu)
     : EmtLinear(std::move(id)),
       v0_(v0),
       omega_(omega_b),
-      t0_(t0),
       capacitive_(capacitive),
       g_stray_(capacitive ? 0.0 : g_stray_pu) {}
 
@@ -21,10 +20,10 @@ void EmtBus::connect(const engine::Layout&) {
     if (g_stray_ > 0) add(v_[p], v_[p], g_stray_);
 }
 
-void EmtBus::initialise(double /*t0*/, double* y, double* yp) {
+void EmtBus::initialise(double t0, double* y, double* yp) {
   for (int p = 0; p < 3; ++p) {
-    y[v_[p]] = instantaneous(v0_, omega_, t0_, p);
-    yp[v_[p]] = instantaneous_dot(v0_, omega_, t0_, p);
+    y[v_[p]] = instantaneous(v0_, omega_, t0, p);
+    yp[v_[p]] = instantaneous_dot(v0_, omega_, t0, p);
   }
 }
 

@@ -20,7 +20,7 @@ namespace tcsim::grid {
 class EmtBus : public EmtLinear {
  public:
   // v0: the node's positive-sequence phasor at t0 (pu), for the initial instantaneous values.
-  EmtBus(std::string id, std::complex<double> v0, double omega_b, double t0, bool capacitive,
+  EmtBus(std::string id, std::complex<double> v0, double omega_b, bool capacitive,
          double g_stray_pu);
   std::string kind() const override { return "bus"; }
   void declare(engine::Layout& l) override;
@@ -33,7 +33,7 @@ class EmtBus : public EmtLinear {
 
  private:
   std::complex<double> v0_;
-  double omega_, t0_;
+  double omega_;
   bool capacitive_;
   double g_stray_;
   Phases v_{};

@@ -11,13 +11,12 @@
 namespace tcsim::grid {
 
 EmtLine::EmtLine(std::string id, std::string from, std::string to, const EmtLineData& d,
-                 double omega_b, double t0, double s_base_mva, double v_kv)
+                 double omega_b, double s_base_mva, double v_kv)
     : EmtLinear(std::move(id)),
       from_(std::move(from)),
       to_(std::move(to)),
       data_(d),
       omega_(omega_b),
-      t0_(t0),
       s_base_(s_base_mva),
       i_base_ka_(peak_current_ka(s_base_mva, v_kv)) {
   if (d.sections < 1)
@@ -70,40 +69,69 @@ void EmtLine::connect(const engine::Layout& l) {
   closed_terms_ = terms_;
 }
 
-void EmtLine::add_trip(double t) {
-  if (data_.series_cap_x_pu > 0)
+void EmtLine::add_switching(double t, bool closed, bool from_end, bool to_end) {
+  if (!closed && data_.series_cap_x_pu > 0)
     throw std::invalid_argument(
         fmt::format("line '{}': a series-compensated line cannot trip in EMT yet", id()));
-  t_trip_ = t;
-  for (auto& e : opened_at_) e.fill(std::numeric_limits<double>::quiet_NaN());
+  switching_.add(t, {closed, {from_end, to_end}});
 }
 
 bool EmtLine::on_time_event(double t, double*, double*) {
-  if (!engine::same_instant(t, t_trip_)) return false;
-  opening_ = true;  // the root functions change: the simulator restarts IDA
-  return true;
+  bool changed = false;
+  switching_.apply_at(t, [&](const Command& c) {
+    for (int e = 0; e < 2; ++e) {
+      if (!c.ends[e]) continue;
+      if (c.closed) {
+        opening_[e] = false;
+        for (int p = 0; p < 3; ++p) {
+          open_[e][p] = false;
+          opened_at_[e][p] = std::numeric_limits<double>::quiet_NaN();
+        }
+      } else {
+        opening_[e] = true;  // the root functions change: the simulator restarts IDA
+        if (data_.sections == 1)  // a current the other end's breaker already holds at zero
+          for (int p = 0; p < 3; ++p)
+            if (open_[1 - e][p]) open_[e][p] = true, opened_at_[e][p] = t;
+      }
+      changed = true;
+    }
+    if (c.closed)
+      for (int e = 0; e < 2; ++e)
+        for (int p = 0; p < 3; ++p) apply_row(e, p);
+  });
+  return changed;
 }
 
 void EmtLine::roots(double, const double* y, const double*, double* g) const {
   for (int e = 0; e < 2; ++e)
     for (int p = 0; p < 3; ++p)
-      g[3 * e + p] = opening_ && !open_[e][p] ? y[i_[end_section(e)][p]] : 1.0;
+      g[3 * e + p] = opening_[e] && !open_[e][p] ? y[i_[end_section(e)][p]] : 1.0;
 }
 
 bool EmtLine::on_root(int i, int, double t, double* y, double* yp) {
   const int e = i / 3, p = i % 3;
-  if (!opening_ || open_[e][p]) return false;
+  if (!opening_[e] || open_[e][p]) return false;
   open_phase(e, p, t, y, yp);
-  if (data_.sections == 1) open_phase(1 - e, p, t, y, yp);  // one series current for both ends
+  if (data_.sections == 1 && opening_[1 - e] && !open_[1 - e][p]) open_phase(1 - e, p, t, y, yp);
   return true;
+}
+
+void EmtLine::apply_row(int end, int p) {
+  const bool shared = data_.sections == 1;  // one series current for both ends
+  const bool open = open_[end][p] || (shared && open_[1 - end][p]);
+  const int row = i_[end_section(end)][p];
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    if (terms_[k].row != row) continue;
+    terms_[k] = closed_terms_[k];
+    if (open && terms_[k].col != row) terms_[k].g = terms_[k].c = 0.0;
+  }
 }
 
 void EmtLine::open_phase(int end, int p, double t, double* y, double* yp) {
   open_[end][p] = true;
   opened_at_[end][p] = t;
+  apply_row(end, p);
   const int row = i_[end_section(end)][p];
-  for (std::size_t k = 0; k < terms_.size(); ++k)
-    if (terms_[k].row == row && terms_[k].col != row) terms_[k].g = terms_[k].c = 0.0;
   y[row] = 0.0;
   yp[row] = 0.0;
 }
@@ -122,9 +150,10 @@ Eigen::Matrix2cd EmtLine::abcd(const EmtLineData& d) {
   return m;
 }
 
-void EmtLine::initialise(double /*t0*/, double* y, double* yp) {
-  opening_ = false;
+void EmtLine::initialise(double t0, double* y, double* yp) {
+  opening_ = {false, false};
   for (auto& e : open_) e.fill(false);
+  for (auto& e : opened_at_) e.fill(std::numeric_limits<double>::quiet_NaN());
   terms_ = closed_terms_;
   // Positive-sequence phasor solution of the chain with its end voltages given.
   using cplx = std::complex<double>;
@@ -154,14 +183,14 @@ void EmtLine::initialise(double /*t0*/, double* y, double* yp) {
   for (int k = 0; k < n; ++k) {
     const cplx ik = (v[k] - v[k + 1]) / z[k];
     for (int p = 0; p < 3; ++p) {
-      y[i_[k][p]] = instantaneous(ik, omega_, t0_, p);
-      yp[i_[k][p]] = instantaneous_dot(ik, omega_, t0_, p);
+      y[i_[k][p]] = instantaneous(ik, omega_, t0, p);
+      yp[i_[k][p]] = instantaneous_dot(ik, omega_, t0, p);
     }
   }
   for (int k = 1; k < n; ++k)
     for (int p = 0; p < 3; ++p) {
-      y[node_[k][p]] = instantaneous(v[k], omega_, t0_, p);
-      yp[node_[k][p]] = instantaneous_dot(v[k], omega_, t0_, p);
+      y[node_[k][p]] = instantaneous(v[k], omega_, t0, p);
+      yp[node_[k][p]] = instantaneous_dot(v[k], omega_, t0, p);
     }
 }
 

@@ -24,14 +24,16 @@
 // A fixed series capacitor (emt_series_cap.hpp) may sit in series with one section's currents
 // (the middle one); the line only needs its reactance to solve its initial state.
 //
-// Breaker (branch_trip): at the trip command each phase of each end opens at its own current
-// zero (root event on the end section's series current), like EmtFault's clearing. An open
+// Breaker (branch_trip, branch_close, reclose): at the trip command each phase of each end opens
+// at its own current zero (root event on the end section's series current), like EmtFault's
+// clearing; a close command closes every open phase at its instant (no pole scatter). An open
 // phase's voltage equation becomes (L_pp/n) di/dt + (R_pp/n) i = 0, which holds the current at the
 // exact zero the event wrote (the valve design rule, docs/design.md §3: no variable changes its
 // role). The breaker sits between the end's half-section capacitance and the series branch, so
 // that capacitance stays on the bus (a lumped approximation: the phasor trip removes the line's
-// charging too); the internal nodes of a chain keep their trapped charge. A line with a series
-// capacitor cannot trip yet (the capacitor would keep driving the open section).
+// charging too); the internal nodes of a chain keep their trapped charge, which a reclose meets
+// as it is (no trapped-charge drain modelled). A line with a series capacitor cannot trip yet
+// (the capacitor would keep driving the open section).
 //
 // Zero-sequence data: the case's r0/x0/b0 if given, else the defaults of io::LineSpec (X0 = 3 X1,
 // R0 = 3 R1, B0 = 0.6 B1). A line without charging (B1 = 0) is one series R-L section.
@@ -43,6 +45,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/schedule.hpp"
 #include "grid/emt_linear.hpp"
 
 namespace tcsim::grid {
@@ -57,7 +60,7 @@ struct EmtLineData {
 class EmtLine : public EmtLinear {
  public:
   EmtLine(std::string id, std::string from, std::string to, const EmtLineData& d, double omega_b,
-          double t0, double s_base_mva, double v_kv);
+          double s_base_mva, double v_kv);
   std::string kind() const override { return "line"; }
   void declare(engine::Layout& l) override;
   void connect(const engine::Layout& l) override;
@@ -68,9 +71,12 @@ class EmtLine : public EmtLinear {
   void signal_names(std::vector<std::string>& names) const override;
   void signals(double t, const double* y, const double* yp, double* out) const override;
 
-  // Breaker: opens each phase of both ends at its current zero after t (one trip per line).
-  void add_trip(double t);
-  double next_event_time(double t) const override { return t_trip_ > t ? t_trip_ : engine::kNever; }
+  // Breaker commands at t: open (each phase of the chosen ends opens at its own current zero
+  // after t) or close (every open phase of those ends closes at t; its current is zero there, so
+  // the state is continuous). A line_fault's sections switch only their outer end.
+  void add_switching(double t, bool closed, bool from_end = true, bool to_end = true);
+  void add_trip(double t) { add_switching(t, false); }
+  double next_event_time(double t) const override { return switching_.next_after(t); }
   bool on_time_event(double t, double* y, double* yp) override;
   int num_roots() const override { return 6; }
   void roots(double t, const double* y, const double* yp, double* g) const override;
@@ -94,18 +100,25 @@ class EmtLine : public EmtLinear {
  private:
   std::string from_, to_;
   EmtLineData data_;
-  double omega_, t0_, s_base_, i_base_ka_;
+  double omega_, s_base_, i_base_ka_;
   std::complex<double> v_from0_, v_to0_;
   std::vector<Phases> i_;     // series currents, one per section
   std::vector<Phases> node_;  // nodes 0..n: from bus, internal nodes, to bus
   Mat3 c_half_;               // C/(2n), for the end currents
-  double t_trip_ = engine::kNever;
-  bool opening_ = false;
+  struct Command {
+    bool closed;
+    std::array<bool, 2> ends;
+  };
+  engine::Schedule<Command> switching_;
+  std::array<bool, 2> opening_{};  // an open command given at this end, phases not all open
   std::array<std::array<bool, 3>, 2> open_{};
   std::array<std::array<double, 3>, 2> opened_at_{};
   std::vector<Term> closed_terms_;  // the terms with every phase closed
   int end_section(int end) const { return end == 0 ? 0 : data_.sections - 1; }
   void open_phase(int end, int p, double t, double* y, double* yp);
+  // Terms of phase p's series-current row at end e: open while that end (or, for one section,
+  // either end) is open, else the closed terms.
+  void apply_row(int end, int p);
   // From-end and to-end currents into the line (series current plus the half section's charging).
   double end_current(int p, bool to_end, const double* y, const double* yp) const;
 };

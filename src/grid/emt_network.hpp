@@ -12,9 +12,15 @@
 // and magnitudes are unchanged; a loop whose shifts do not close is an error naming the
 // transformer. A machine attached to a rotated bus must add r_b to its angle (bus_rotation_rad).
 //
-// Not yet available in EMT, listed in one error (file:line: field: what): TCSC modules,
-// line faults, transformer trips, recloses and branch closes, load steps and rejections, fault
-// reactance. A line's branch_trip opens each phase at its current zero (emt_line.hpp).
+// Disturbances: bus_fault and line_fault (EmtFault, resistive; a line_fault splits one circuit
+// of its line into two chains `<line>@near`, `<line>@far` through a fault node `<line>@<km>` or
+// `<line>@<pct>%`, as the phasor builder names it, the other circuits staying one chain `<line>`;
+// the power flow of emt_equivalent_network has the same chains), branch_trip / branch_close /
+// reclose of lines (each phase opens at its current zero, closes at the command), load_step and
+// load_rejection (EmtLoad's switched part). Not available, listed in one error (file:line:
+// field: what): transformer and TCSC switching, energising a line out of service at t = 0,
+// fault reactance, line faults on series-compensated lines. TCSC modules, like machines
+// (generators = external), are the caller's.
 #pragma once
 
 #include <string>

@@ -1,11 +1,12 @@
-// Options of the three-phase EMT network (grid/emt_network.hpp), declared with ranges so that a
-// case (e.g. a future `simulation.emt` block) can set them with the loader's checks. Header-only
-// and free of engine types, like the other *_params.hpp.
+// Options of the three-phase EMT network (grid/emt_network.hpp): the case's `simulation.emt`
+// block (io::SimulationSpec), declared with ranges so that the loader checks them. Header-only
+// and free of engine types, like the other *_params.hpp (io reads it; it includes only the field
+// vocabulary).
 #pragma once
 
 #include <string>
 
-#include "io/fields.hpp"
+#include "model/fields.hpp"
 
 namespace tcsim::grid {
 
@@ -27,12 +28,16 @@ struct EmtNetworkParams {
   // Generators: `sources` puts an ideal source behind the machine's negative-sequence impedance
   // (R_a + j X2, system base) at each, initialised to the generator's power-flow output;
   // `external` leaves the generator buses to the caller (a machine's abc terminal).
+  // A load whose p_model/q_model is not constant impedance: `impedance` runs it as constant
+  // impedance at its power-flow point (EMT loads have no ZIP model yet; emt_load.hpp), `refuse`
+  // makes it an error naming the load.
+  std::string zip_loads = "impedance";
+  // Set by the caller, not by a case (the model builder attaches the machines: external).
   std::string generators = "sources";
-  double t0 = 0.0;  // s, the instant the instantaneous values are taken at
 
   template <class V>
   void fields(V& v) {
-    using io::Num;
+    using model::Num;
     v.integer("sections", sections,
               {.def = 0,
                .min = 0,
@@ -54,11 +59,11 @@ struct EmtNetworkParams {
             .choices = {"1", "11"},
             .doc = "IEC clock number of wye-delta transformers: 1 LV lags 30 deg (ANSI C57.12.00), "
                    "11 LV leads"});
-    v.text("generators", generators,
-           {.def = std::string("sources"),
-            .choices = {"sources", "external"},
-            .doc = "sources: ideal source behind Ra + jX2 per generator; external: the caller "
-                   "attaches machines"});
+    v.text("zip_loads", zip_loads,
+           {.def = std::string("impedance"),
+            .choices = {"impedance", "refuse"},
+            .doc = "loads that are not constant impedance: run them as constant impedance at the "
+                   "power-flow point, or refuse the case"});
   }
 };
 

@@ -3,13 +3,12 @@
 namespace tcsim::grid {
 
 EmtShunt::EmtShunt(std::string id, std::string bus, std::complex<double> y_pu, bool delta,
-                   double omega_b, double t0, double s_base_mva)
+                   double omega_b, double s_base_mva)
     : EmtLinear(std::move(id)),
       bus_(std::move(bus)),
       y_(y_pu),
       delta_(delta),
       omega_(omega_b),
-      t0_(t0),
       s_base_(s_base_mva) {}
 
 Mat3 EmtShunt::incidence() const {
@@ -38,14 +37,14 @@ void EmtShunt::connect(const engine::Layout& l) {
   }
 }
 
-void EmtShunt::initialise(double /*t0*/, double* y, double* yp) {
+void EmtShunt::initialise(double t0, double* y, double* yp) {
   if (!inductive()) return;
   // Element voltage phasor u = (1 - e^{-j120°}) V for a delta pair, V for wye; i_L = -j |b| u.
   const std::complex<double> u = delta_ ? v0_ * (1.0 - std::polar(1.0, phase_shift(1))) : v0_;
   const std::complex<double> il = std::complex<double>(0.0, element_scale() * y_.imag()) * u;
   for (int p = 0; p < 3; ++p) {
-    y[il_[p]] = instantaneous(il, omega_, t0_, p);
-    yp[il_[p]] = instantaneous_dot(il, omega_, t0_, p);
+    y[il_[p]] = instantaneous(il, omega_, t0, p);
+    yp[il_[p]] = instantaneous_dot(il, omega_, t0, p);
   }
 }
 

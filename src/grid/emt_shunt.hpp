@@ -22,7 +22,7 @@ namespace tcsim::grid {
 class EmtShunt : public EmtLinear {
  public:
   EmtShunt(std::string id, std::string bus, std::complex<double> y_pu, bool delta, double omega_b,
-           double t0, double s_base_mva);
+           double s_base_mva);
   std::string kind() const override { return "shunt"; }
   void declare(engine::Layout& l) override;
   void connect(const engine::Layout& l) override;
@@ -34,11 +34,18 @@ class EmtShunt : public EmtLinear {
   bool grounded_capacitance() const { return !delta_ && y_.imag() > 0; }
   bool capacitance() const { return y_.imag() > 0; }
 
+ protected:
+  // Before connect(): the element admittance (EmtLoad's fixed part after a rejection split).
+  void set_admittance(std::complex<double> y) { y_ = y; }
+  std::complex<double> admittance() const { return y_; }
+  const std::string& bus() const { return bus_; }
+  std::complex<double> initial_voltage() const { return v0_; }
+
  private:
   std::string bus_;
   std::complex<double> y_;
   bool delta_;
-  double omega_, t0_, s_base_;
+  double omega_, s_base_;
   std::complex<double> v0_;
   Phases v_{}, il_{};
   bool inductive() const { return y_.imag() < 0; }

@@ -7,13 +7,12 @@
 namespace tcsim::grid {
 
 EmtSource::EmtSource(std::string id, std::string bus, std::complex<double> e_pu,
-                     std::complex<double> z_pu, double omega_b, double t0, double s_base_mva)
+                     std::complex<double> z_pu, double omega_b, double s_base_mva)
     : EmtLinear(std::move(id)),
       bus_(std::move(bus)),
       e_(e_pu),
       z_(z_pu),
       omega_(omega_b),
-      t0_(t0),
       s_base_(s_base_mva),
       v0_(e_pu) {
   if (!(z_.imag() > 0) || z_.real() < 0)
@@ -40,11 +39,11 @@ void EmtSource::forcing(double t, double* F) const {
   for (int p = 0; p < 3; ++p) F[i_[p]] -= instantaneous(e_, omega_, t, p);
 }
 
-void EmtSource::initialise(double /*t0*/, double* y, double* yp) {
+void EmtSource::initialise(double t0, double* y, double* yp) {
   const auto i = (e_ - v0_) / z_;
   for (int p = 0; p < 3; ++p) {
-    y[i_[p]] = instantaneous(i, omega_, t0_, p);
-    yp[i_[p]] = instantaneous_dot(i, omega_, t0_, p);
+    y[i_[p]] = instantaneous(i, omega_, t0, p);
+    yp[i_[p]] = instantaneous_dot(i, omega_, t0, p);
   }
 }
 

@@ -19,7 +19,7 @@ namespace tcsim::grid {
 class EmtSource : public EmtLinear {
  public:
   EmtSource(std::string id, std::string bus, std::complex<double> e_pu, std::complex<double> z_pu,
-            double omega_b, double t0, double s_base_mva);
+            double omega_b, double s_base_mva);
   // The EMF that delivers the current i_pu into a bus at voltage v_pu (a power-flow point).
   static std::complex<double> emf_for(std::complex<double> v_pu, std::complex<double> i_pu,
                                       std::complex<double> z_pu) {
@@ -40,7 +40,7 @@ class EmtSource : public EmtLinear {
  private:
   std::string bus_;
   std::complex<double> e_, z_;
-  double omega_, t0_, s_base_;
+  double omega_, s_base_;
   std::complex<double> v0_;
   Phases i_{}, v_{};
 };

@@ -39,14 +39,13 @@ DeltaOrientation delta_for_clock(int clock, bool delta_is_hv) {
 }
 
 EmtTransformer::EmtTransformer(std::string id, std::string from, std::string to,
-                               const EmtTransformerData& d, double omega_b, double t0,
+                               const EmtTransformerData& d, double omega_b,
                                double s_base_mva, double v_to_kv)
     : EmtLinear(std::move(id)),
       from_(std::move(from)),
       to_(std::move(to)),
       data_(d),
       omega_(omega_b),
-      t0_(t0),
       s_base_(s_base_mva),
       i_base_to_ka_(peak_current_ka(s_base_mva, v_to_kv)),
       wf_(winding_matrix(d.from_winding, d.from_delta)),
@@ -80,13 +79,13 @@ void EmtTransformer::connect(const engine::Layout& l) {
   add3(vt_, i_, -wt_.transpose(), zero);
 }
 
-void EmtTransformer::initialise(double /*t0*/, double* y, double* yp) {
+void EmtTransformer::initialise(double t0, double* y, double* yp) {
   const auto uf = winding_gain(data_.from_winding, data_.from_delta) * v_from0_;
   const auto ut = winding_gain(data_.to_winding, data_.to_delta) * v_to0_;
   const auto i = (uf / data_.tap - ut) / data_.z;
   for (int p = 0; p < 3; ++p) {
-    y[i_[p]] = instantaneous(i, omega_, t0_, p);
-    yp[i_[p]] = instantaneous_dot(i, omega_, t0_, p);
+    y[i_[p]] = instantaneous(i, omega_, t0, p);
+    yp[i_[p]] = instantaneous_dot(i, omega_, t0, p);
   }
 }
 

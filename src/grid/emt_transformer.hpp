@@ -52,7 +52,7 @@ DeltaOrientation delta_for_clock(int clock, bool delta_is_hv);
 class EmtTransformer : public EmtLinear {
  public:
   EmtTransformer(std::string id, std::string from, std::string to, const EmtTransformerData& d,
-                 double omega_b, double t0, double s_base_mva, double v_to_kv);
+                 double omega_b, double s_base_mva, double v_to_kv);
   std::string kind() const override { return "xfmr"; }
   void declare(engine::Layout& l) override;
   void connect(const engine::Layout& l) override;
@@ -68,7 +68,7 @@ class EmtTransformer : public EmtLinear {
  private:
   std::string from_, to_;
   EmtTransformerData data_;
-  double omega_, t0_, s_base_, i_base_to_ka_;
+  double omega_, s_base_, i_base_to_ka_;
   std::complex<double> v_from0_, v_to0_;
   Phases i_{}, vf_{}, vt_{};
   Mat3 wf_, wt_;

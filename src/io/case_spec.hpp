@@ -9,6 +9,7 @@
 
 #include "control/controller_spec.hpp"
 #include "control/third_order_plant_spec.hpp"
+#include "grid/emt_network_params.hpp"
 #include "io/fields.hpp"
 #include "machines/classical_machine_params.hpp"
 #include "machines/exciter_dc_params.hpp"
@@ -264,6 +265,7 @@ struct SimulationSpec {
   double max_step = 0.0;  // s, 0 = solver's choice
   long max_num_steps = 100000;
   long seed = 1;
+  grid::EmtNetworkParams emt;  // the three-phase network, formulation emt only
   SourceLoc where;
   template <class V> void fields(V& v) {
     v.loc(where);
@@ -274,6 +276,7 @@ struct SimulationSpec {
     v.num("max_step", max_step, {.def = 0.0, .min = 0, .doc = "largest solver step, s (0 = unlimited)"});
     v.integer("max_num_steps", max_num_steps, {.def = 100000, .min = 1, .doc = "most IDA internal steps between two outputs (record instants, events) before the run stops with IDA_TOO_MUCH_WORK"});
     v.integer("seed", seed, {.def = 1, .min = 0, .doc = "seed of every random source in the case"});
+    v.sub("emt", emt, {.doc = "EMT network options (formulation emt): pi sections per line, stray conductance, delta clock"});
   }
 };
 

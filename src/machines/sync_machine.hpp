@@ -104,6 +104,12 @@ class SynchronousMachine : public engine::Block<SynchronousMachine<Terminal>, 13
   void initialise(double t0, double* y, double* yp) override;
   // A new power-flow point for the next initialise().
   void set_operating_point(std::complex<double> v_terminal, std::complex<double> s_terminal);
+  // EMT: the network's constant angle at the terminal bus against the power-flow frame (winding
+  // shifts, model::EmtTerminal::set_rotation); δ and the operating point stay in the power-flow
+  // frame. No effect with the phasor terminal.
+  void set_terminal_rotation(double r) {
+    if constexpr (Terminal::kFormulation == Formulation::Emt) term_.set_rotation(r);
+  }
 
   // Saturation mode boundaries (only with Asat > 0); see the header comment.
   enum class SatMode { Linear, Flat, Exp };

@@ -18,7 +18,8 @@
 //     and the inverse (Kundur eq. 3.67) for the injected currents:
 //       i_a = i_d cos θ_d − i_q sin θ_d + i_0,  b and c with θ_d − 2π/3, θ_d + 2π/3.
 //   A balanced steady state gives the same (v_d, v_q) through either terminal, since
-//   v_a = Re(V e^{j ω_b t}) (the phasor's magnitude is the peak).
+//   v_a = Re(V e^{j ω_b t}) (the phasor's magnitude is the peak). A bus the EMT network rotates
+//   by r against the power flow (winding shifts, set_rotation) has θ = ω_b t + r + δ.
 //
 // Both terminals work in the per unit they are given: the device scales voltages and currents
 // between its own base and the system base (k_v, k_i) before and after.
@@ -104,7 +105,7 @@ class EmtTerminal {
   Dq0<S> to_dq(double t, const S& delta, const S* v) const {
     using std::cos;
     using std::sin;
-    const S th = wb_ * t + delta - M_PI / 2;  // d axis
+    const S th = wb_ * t + rotation_ + delta - M_PI / 2;  // d axis
     constexpr double k = 2 * M_PI / 3;
     const S ca = cos(th), cb = cos(th - k), cc = cos(th + k);
     const S sa = sin(th), sb = sin(th - k), sc = sin(th + k);
@@ -115,7 +116,7 @@ class EmtTerminal {
   void inject(double t, const S& delta, const S& i_d, const S& i_q, const S& i_0, S* rows) const {
     using std::cos;
     using std::sin;
-    const S th = wb_ * t + delta - M_PI / 2;
+    const S th = wb_ * t + rotation_ + delta - M_PI / 2;
     constexpr double k = 2 * M_PI / 3;
     rows[0] -= i_d * cos(th) - i_q * sin(th) + i_0;
     rows[1] -= i_d * cos(th - k) - i_q * sin(th - k) + i_0;
@@ -123,16 +124,22 @@ class EmtTerminal {
   }
   // Phase quantities from rotor-frame ones at θ_d (inverse Park), for signals.
   std::array<double, 3> to_abc(double t, double delta, double d, double q, double zero) const {
-    const double th = wb_ * t + delta - M_PI / 2;
+    const double th = wb_ * t + rotation_ + delta - M_PI / 2;
     constexpr double k = 2 * M_PI / 3;
     return {d * std::cos(th) - q * std::sin(th) + zero,
             d * std::cos(th - k) - q * std::sin(th - k) + zero,
             d * std::cos(th + k) - q * std::sin(th + k) + zero};
   }
   double omega_base() const { return wb_; }
+  // Constant angle r of the EMT network at this bus against the power-flow frame (the winding
+  // shifts the case data leave out, grid::EmtNetworkInfo::bus_rotation_rad): the Park angle is
+  // θ = ω_b t + r + δ, so δ stays the power-flow frame's angle, the same as in phasor mode.
+  void set_rotation(double r) { rotation_ = r; }
+  double rotation() const { return rotation_; }
 
  private:
   double wb_;
+  double rotation_ = 0.0;
 };
 
 }  // namespace tcsim::model

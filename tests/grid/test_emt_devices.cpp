@@ -44,12 +44,12 @@ struct Radial {
     const cplx y_node = b > 0 ? cplx{0.0, b / 2} : cplx{g, 0.0};
     const cplx v1 = v2 * (1.0 + z1 * y_node);
     e = v1 + zs * y_node * (v1 + v2);
-    sys.emplace<EmtBus>("1", v1, kW, 0.0, b > 0, g);
-    sys.emplace<EmtBus>("2", v2, kW, 0.0, b > 0, g);
-    sys.emplace<EmtSource>("S", "1", e, zs, kW, 0.0, kS).set_initial_voltage(v1);
+    sys.emplace<EmtBus>("1", v1, kW, b > 0, g);
+    sys.emplace<EmtBus>("2", v2, kW, b > 0, g);
+    sys.emplace<EmtSource>("S", "1", e, zs, kW, kS).set_initial_voltage(v1);
     EmtLineData d;
     d.z1 = z1, d.z0 = z0, d.b1 = b, d.b0 = 0.6 * b;
-    sys.emplace<EmtLine>("L", "1", "2", d, kW, 0.0, kS, kKv).set_initial_voltages(v1, v2);
+    sys.emplace<EmtLine>("L", "1", "2", d, kW, kS, kKv).set_initial_voltages(v1, v2);
     fault = &sys.emplace<EmtFault>("F", "2", f, t_on, t_off, kS, kKv);
     sys.finalise();
   }
@@ -213,13 +213,13 @@ TEST(EmtLine, PositiveSequenceImpedanceAndChargingFromASteadyStateRun) {
     const cplx i2 = (abcd(0, 0) * v2 - v1) / abcd(0, 1);  // into the line at the to end
     const cplx i1 = abcd(1, 0) * v2 - abcd(1, 1) * i2;
     engine::System sys;
-    sys.emplace<EmtBus>("1", v1, kW, 0.0, true, 0.0);
-    sys.emplace<EmtBus>("2", v2, kW, 0.0, true, 0.0);
-    sys.emplace<EmtSource>("S1", "1", v1 + zs * i1, zs, kW, 0.0, kS).set_initial_voltage(v1);
-    sys.emplace<EmtSource>("S2", "2", v2 + zs * i2, zs, kW, 0.0, kS).set_initial_voltage(v2);
+    sys.emplace<EmtBus>("1", v1, kW, true, 0.0);
+    sys.emplace<EmtBus>("2", v2, kW, true, 0.0);
+    sys.emplace<EmtSource>("S1", "1", v1 + zs * i1, zs, kW, kS).set_initial_voltage(v1);
+    sys.emplace<EmtSource>("S2", "2", v2 + zs * i2, zs, kW, kS).set_initial_voltage(v2);
     EmtLineData d;
     d.z1 = z, d.z0 = 3.0 * z, d.b1 = b, d.b0 = 0.6 * b, d.sections = n;
-    sys.emplace<EmtLine>("L", "1", "2", d, kW, 0.0, kS, kKv).set_initial_voltages(v1, v2);
+    sys.emplace<EmtLine>("L", "1", "2", d, kW, kS, kKv).set_initial_voltages(v1, v2);
     sys.finalise();
     const double ib = peak_current_ka(kS, kKv);
     const auto run =
@@ -270,10 +270,10 @@ TEST(EmtTransformer, YdPhaseShiftAndTapMeasuredAtNoLoad) {
     const cplx v = tap * (wt * v_lv + d.z * i);
     const cplx e = v + zs * (g * v + i / tap);
     engine::System sys;
-    sys.emplace<EmtBus>("H", v, kW, 0.0, false, g);
-    sys.emplace<EmtBus>("L", v_lv, kW, 0.0, false, g);
-    sys.emplace<EmtSource>("S", "H", e, zs, kW, 0.0, kS).set_initial_voltage(v);
-    auto& tr = sys.emplace<EmtTransformer>("T", "H", "L", d, kW, 0.0, kS, 20.0);
+    sys.emplace<EmtBus>("H", v, kW, false, g);
+    sys.emplace<EmtBus>("L", v_lv, kW, false, g);
+    sys.emplace<EmtSource>("S", "H", e, zs, kW, kS).set_initial_voltage(v);
+    auto& tr = sys.emplace<EmtTransformer>("T", "H", "L", d, kW, kS, 20.0);
     tr.set_initial_voltages(v, v_lv);
     sys.finalise();
     EXPECT_NEAR(tr.phase_shift_rad() / kDeg, clock == 1 ? 30.0 : -30.0, 1e-12);
