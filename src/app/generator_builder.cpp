@@ -11,6 +11,7 @@
 #include "grid/terminal_voltage_meter.hpp"
 #include "io/input_error.hpp"
 #include "machines/classical_machine.hpp"
+#include "machines/classical_machine_emt.hpp"
 #include "machines/exciter_esst3a.hpp"
 #include "machines/exciter_exst1.hpp"
 #include "machines/exciter_dc.hpp"
@@ -190,7 +191,8 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
     // Each block: its implementation by formulation (need_formulation refuses a phasor-only one in
     // EMT), then its component. Formulation-free blocks (governors, mechanical side) need neither.
     for (const char* phasor_only : machine_blocks(g))
-      if (std::string_view(phasor_only) != "machine") need_formulation(spec, g, phasor_only, /*has_emt=*/false);
+      if (std::string_view(phasor_only) != "machine" && std::string_view(phasor_only) != "machine_classical")
+        need_formulation(spec, g, phasor_only, /*has_emt=*/false);
     for (const char* phasor_only : exciter_blocks(g))
       if (std::string_view(phasor_only) != "exciter_st1a") need_formulation(spec, g, phasor_only, /*has_emt=*/false);
     if (g.stabiliser_ieeest) need_formulation(spec, g, "stabiliser_ieeest", /*has_emt=*/false);
@@ -208,8 +210,11 @@ GeneratorControls add_generators(const io::CaseSpec& spec, const grid::Network& 
       const machines::ClassicalMachineSetup cs{.bus = setup.bus, .s_system_mva = setup.s_system_mva,
                                                .f_hz = setup.f_hz, .bus_v_kv = setup.bus_v_kv,
                                                .v_terminal = setup.v_terminal, .s_terminal = setup.s_terminal};
-      sys.add(checked(g, "machine_classical",
-                      [&] { return std::make_unique<machines::ClassicalMachine>(g.id, *g.machine_classical, cs); }));
+      sys.add(checked(g, "machine_classical", [&]() -> std::unique_ptr<engine::Component> {
+        if (form == model::Formulation::Emt)
+          return std::make_unique<machines::ClassicalMachineEmt>(g.id, *g.machine_classical, cs);
+        return std::make_unique<machines::ClassicalMachine>(g.id, *g.machine_classical, cs);
+      }));
     } else {
       sys.add(checked(g, "machine", [&] { return make_sync_machine(g, setup, form); }));
     }

@@ -25,6 +25,7 @@
 #include "grid/phasor_shunt.hpp"
 #include "grid/sequence_network.hpp"
 #include "io/input_error.hpp"
+#include "machines/classical_machine_emt.hpp"
 #include "machines/sync_machine.hpp"
 #include "tcsc/tcsc_phasor.hpp"
 
@@ -362,8 +363,12 @@ Model build_model(const io::CaseSpec& spec) {
     // A machine on a bus the network rotates (winding shifts left out of the case data) turns its
     // Park angle by the same amount; its δ stays the power-flow frame's, as in phasor mode.
     for (const auto& g : spec.generators)
-      if (auto* sm = dynamic_cast<machines::SyncMachineEmt*>(sys.find_component("gen." + g.id)))
-        sm->set_terminal_rotation(info.bus_rotation_rad[m.net.bus(g.bus)]);
+    {
+      engine::Component* c = sys.find_component("gen." + g.id);
+      const double r = info.bus_rotation_rad[m.net.bus(g.bus)];
+      if (auto* sm = dynamic_cast<machines::SyncMachineEmt*>(c)) sm->set_terminal_rotation(r);
+      if (auto* cm = dynamic_cast<machines::ClassicalMachineEmt*>(c)) cm->set_terminal_rotation(r);
+    }
     // >>> TCSC EMT: the thyristor-level modules (tcsc::add_emt_tcsc, branch emttcsc) are added
     // >>> here, three phases per module on the nodes of its from and to buses, driven by act.dkb.
     for (const auto& tc : spec.tcscs)

@@ -1,5 +1,7 @@
 #include "grid/emt_bus.hpp"
 
+#include <cmath>
+
 namespace tcsim::grid {
 
 EmtBus::EmtBus(std::string id, std::complex<double> v0, double omega_b, bool capacitive,
@@ -29,10 +31,17 @@ void EmtBus::initialise(double t0, double* y, double* yp) {
 
 void EmtBus::signal_names(std::vector<std::string>& names) const {
   for (int p = 0; p < 3; ++p) names.push_back(name() + ".v" + kPhaseNames[p] + "_pu");
+  names.push_back(name() + ".v_pu");
 }
 
 void EmtBus::signals(double, const double* y, const double*, double* out) const {
   for (int p = 0; p < 3; ++p) out[p] = y[v_[p]];
+  // Space-vector magnitude |v_alpha + j v_beta| (amplitude-invariant Clarke, as the terminal
+  // voltage meter): the phasor |V| for balanced fundamental waveforms, with a 2f ripple of the
+  // negative-sequence amplitude under unbalance.
+  const double a = (2.0 / 3.0) * (out[0] - 0.5 * (out[1] + out[2]));
+  const double b = (out[1] - out[2]) / std::sqrt(3.0);
+  out[3] = std::hypot(a, b);
 }
 
 }  // namespace tcsim::grid

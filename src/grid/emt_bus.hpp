@@ -1,6 +1,7 @@
 // Three-phase EMT node: owns the instantaneous phase voltages bus.<id>.va, vb, vc (pu of the
 // rated peak phase voltage, emt_linear.hpp); their rows are the node's KCL, filled by the devices
-// connected to it.
+// connected to it. Signals: bus.<id>.va_pu, vb_pu, vc_pu and v_pu, the space-vector magnitude
+// (the phasor |V| in a balanced steady state, so that one comparison reads both formulations).
 //
 // Index rule (docs/design.md §3): a node whose every device is inductive (a generator terminal
 // between a source and a step-up transformer) would make its KCL a constraint on differential
