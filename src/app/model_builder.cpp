@@ -23,6 +23,7 @@
 #include "grid/phasor_bus.hpp"
 #include "grid/phasor_load.hpp"
 #include "grid/phasor_shunt.hpp"
+#include "grid/terminal_voltage_meter.hpp"
 #include "grid/sequence_network.hpp"
 #include "io/input_error.hpp"
 #include "machines/classical_machine_emt.hpp"
@@ -369,6 +370,12 @@ Model build_model(const io::CaseSpec& spec) {
       if (auto* sm = dynamic_cast<machines::SyncMachineEmt*>(c)) sm->set_terminal_rotation(r);
       if (auto* cm = dynamic_cast<machines::ClassicalMachineEmt*>(c)) cm->set_terminal_rotation(r);
     }
+    // A terminal voltage meter on a stray node measures a voltage of that node's tolerance.
+    for (int b = 0; b < static_cast<int>(m.net.buses.size()); ++b)
+      if (auto* vm = dynamic_cast<grid::TerminalVoltageMeter<model::EmtTerminal>*>(
+              sys.find_component("meas." + m.net.buses[b].id));
+          vm && !info.bus_capacitive[b])
+        vm->set_abstol_scale(1.0 / params.stray_g_pu);
     // >>> TCSC EMT: the thyristor-level modules (tcsc::add_emt_tcsc, branch emttcsc) are added
     // >>> here, three phases per module on the nodes of its from and to buses, driven by act.dkb.
     for (const auto& tc : spec.tcscs)

@@ -23,9 +23,10 @@ void EmtLinear::add3(const Phases& rows, const Phases& cols, const Mat3& g, cons
 }
 
 Phases EmtLinear::declare_phases(engine::Layout& l, const std::string& quantity,
-                                 engine::VarType type) {
+                                 engine::VarType type, double abstol_scale) {
   Phases p;
-  for (int k = 0; k < 3; ++k) p[k] = l.add(name() + "." + quantity + kPhaseNames[k], type);
+  for (int k = 0; k < 3; ++k)
+    p[k] = l.add(name() + "." + quantity + kPhaseNames[k], type, abstol_scale);
   return p;
 }
 

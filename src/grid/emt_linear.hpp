@@ -91,7 +91,8 @@ class EmtLinear : public engine::Component {
   // F[rows] += G y[cols] + C y'[cols], every entry (zeros too, so a mode may fill them later).
   void add3(const Phases& rows, const Phases& cols, const Mat3& g, const Mat3& c);
   // Own variables <name()>.<quantity>a, b, c.
-  Phases declare_phases(engine::Layout& l, const std::string& quantity, engine::VarType type);
+  Phases declare_phases(engine::Layout& l, const std::string& quantity, engine::VarType type,
+                        double abstol_scale = 1.0);
   Phases require_bus(const engine::Layout& l, const std::string& bus_id) const;
 };
 

@@ -34,8 +34,11 @@ class TerminalVoltageMeter
   explicit TerminalVoltageMeter(std::string bus) : Base(std::move(bus)) {}
   std::string kind() const override { return "meas"; }
   void declare(engine::Layout& l) override {
-    this->declare_own(l, {{"vt", engine::VarType::Algebraic}});
+    this->declare_own(l, {{"vt", engine::VarType::Algebraic}}, abstol_scale_);
   }
+  // Before finalise: the absolute-tolerance scale of vt, that of the bus voltages it measures
+  // (an EMT stray node's, emt_bus.cpp, whose noise it carries).
+  void set_abstol_scale(double s) { abstol_scale_ = s; }
   void connect(const engine::Layout& l) override;
   int init_rank() const override { return 1; }  // after the buses hold their voltages
   void initialise(double t0, double* y, double* yp) override;
@@ -46,6 +49,7 @@ class TerminalVoltageMeter
   }
 
  private:
+  double abstol_scale_ = 1.0;
   template <class S>
   static S magnitude(const S* v) {
     using std::sqrt;

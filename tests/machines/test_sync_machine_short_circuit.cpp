@@ -1,13 +1,6 @@
 // Sudden three-phase short circuit at the terminals of an unloaded machine at rated voltage, with
 // stator transients (the EMT formulation's machine): the phase currents against the classical
-// analytic expression (Kundur 1994 §3.7.3, eq. 3.161 and the armature time constant of
-// eq. 3.165; also IEEE Std 115-2019, the sudden short-circuit test):
-//   AC envelope  A(τ) = e0 [1/X_d + (1/X'_d − 1/X_d) e^{−τ/T'_d} + (1/X''_d − 1/X'_d) e^{−τ/T''_d}]
-//   DC offset    D(τ) = (e0/X''_d) e^{−τ/T_a}, T_a = X''_d/(ω_b R_a)     (X''_d = X''_q here),
-// where a phase's DC is D cos(θ0 − phase), θ0 the rotor position at the fault, so the three
-// phases' offsets have the magnitude sqrt(2/3 Σ DC²) = D whatever the fault instant.
-// T'_d, T''_d are the machine's own short-circuit time constants (to_standard() of its
-// fundamental parameters), so what is tested is the stator-transient model, not the conversion.
+// analytic AC envelope and DC offset (Kundur 1994 §3.7.3; short_circuit_closed_form.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +11,7 @@
 #include "grid/bus_fault.hpp"
 #include "grid/phasor_bus.hpp"
 #include "machines/sync_machine.hpp"
+#include "short_circuit_closed_form.hpp"
 
 using namespace tcsim;
 using namespace tcsim::machines;
@@ -79,55 +73,14 @@ TEST(SyncMachineShortCircuit, PhaseCurrentsFollowTheAnalyticEnvelopeAndOffset) {
   // otherwise slow down by the stator losses, about 0.1 % over the run).
   p.H_s = 1e4;
   const auto run = run_short_circuit(p, 0.1 + 0.5);
-  const auto fp = to_fundamental(p, 60);
-  const auto sp = to_standard(fp);
-  const double Ta = sp.Xd_pp / (2 * M_PI * 60 * p.Ra_pu);
-  auto A = [&](double tau) {
-    return 1.0 / sp.Xd + (1 / sp.Xd_p - 1 / sp.Xd) * std::exp(-tau / sp.Td_p_s) +
-           (1 / sp.Xd_pp - 1 / sp.Xd_p) * std::exp(-tau / sp.Td_pp_s);
-  };
-  auto D = [&](double tau) { return std::exp(-tau / Ta) / sp.Xd_pp; };
+  const auto sp = to_standard(to_fundamental(p, 60));
 
   // Before the fault the unloaded machine carries no current.
   for (size_t k = 0; k < run.t.size() && run.t[k] < run.t_fault - 1e-9; ++k)
     for (double i : run.i_abc[k]) ASSERT_NEAR(i, 0.0, 1e-7);
 
-  // Per cycle after the fault: the mean of each phase (its DC offset) and the fundamental
-  // amplitude, each compared with the expression averaged over the same window.
-  const double T = 1.0 / 60;
-  double worst_ac = 0, worst_dc = 0;
-  for (int cyc = 0; cyc < 30; ++cyc) {
-    const double a = run.t_fault + cyc * T, b = a + T;
-    std::array<double, 3> dc{};
-    std::array<std::complex<double>, 3> f1{};
-    double a_model = 0, d_model = 0, w = 0;
-    for (size_t k = 1; k < run.t.size(); ++k) {
-      if (run.t[k - 1] < a - 1e-12 || run.t[k] > b + 1e-12) continue;
-      const double h = run.t[k] - run.t[k - 1];
-      if (h <= 0) continue;
-      const double tm = 0.5 * (run.t[k] + run.t[k - 1]);
-      for (int ph = 0; ph < 3; ++ph) {
-        const double im = 0.5 * (run.i_abc[k][ph] + run.i_abc[k - 1][ph]);
-        dc[ph] += im * h;
-        f1[ph] += im * std::polar(1.0, -2 * M_PI * 60 * tm) * h;
-      }
-      a_model += A(tm - run.t_fault) * h;
-      d_model += D(tm - run.t_fault) * h;
-      w += h;
-    }
-    double dc2 = 0, ac = 0;
-    for (int ph = 0; ph < 3; ++ph) {
-      dc2 += (dc[ph] / w) * (dc[ph] / w);
-      ac += std::abs(2.0 * f1[ph] / w) / 3;
-    }
-    const double dc_mag = std::sqrt(2.0 / 3.0 * dc2);
-    a_model /= w;
-    d_model /= w;
-    // From the second cycle on: in the first, the subtransient decays by half within the window
-    // and a one-cycle DFT of a fast-decaying sinusoid is not its mean envelope.
-    if (cyc >= 1) worst_ac = std::max(worst_ac, std::abs(ac / a_model - 1));
-    worst_dc = std::max(worst_dc, std::abs(dc_mag / d_model - 1));
-  }
+  const auto fit = test::compare_with_closed_form(run.t, run.i_abc, run.t_fault, sp, p.Ra_pu, 60);
+  const double worst_ac = fit.worst_ac, worst_dc = fit.worst_dc, Ta = fit.Ta;
   RecordProperty("worst_ac_rel", std::to_string(worst_ac));
   RecordProperty("worst_dc_rel", std::to_string(worst_dc));
   std::printf(
