@@ -43,5 +43,5 @@ simulation:
   atol: 1e-8
 
 record:
-  dt: 0.0002
+  dt: 1.6666666666666667e-4   # 100 samples per cycle: the per-cycle means of the test span whole cycles
   signals: [gen.G1.ia_pu, gen.G1.ib_pu, gen.G1.ic_pu, gen.G1.omega_pu, gen.G1.delta_deg]

@@ -29,7 +29,7 @@
 
 namespace tcsim::machines {
 
-class ClassicalMachineEmt : public engine::Block<ClassicalMachineEmt, 7, 7> {
+class ClassicalMachineEmt : public engine::Block<ClassicalMachineEmt, 8, 7> {
  public:
   enum Var : int { delta, omega, i_d, i_q, pm, va, vb, vc };
 

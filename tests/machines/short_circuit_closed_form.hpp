@@ -4,7 +4,7 @@
 // phase current, e0 the open-circuit voltage before the fault:
 //   AC envelope  A(τ) = e0 [1/X_d + (1/X'_d − 1/X_d) e^{−τ/T'_d} + (1/X''_d − 1/X'_d) e^{−τ/T''_d}]
 //   DC offset    D(τ) = (e0/2) (1/X''_d + 1/X''_q) e^{−τ/T_a},  T_a = X_2/(ω_b R_a),
-//                X_2 = 2 X''_d X''_q / (X''_d + X''_q)
+//                X_2 = (X''_d + X''_q)/2 (Kundur's negative-sequence reactance)
 // (the (1/X''_d − 1/X''_q) second harmonic averages out over each cycle). A phase's DC is
 // D cos(θ0 − phase), θ0 the rotor position at the fault, so the three phases' offsets have the
 // magnitude sqrt(2/3 Σ DC²) = D whatever the fault instant. T'_d, T''_d are the machine's own
@@ -38,7 +38,7 @@ inline ShortCircuitFit compare_with_closed_form(const std::vector<double>& t,
                                                 double Ra_pu, double f_hz, double e0 = 1.0,
                                                 int cycles = 30) {
   const double wb = 2 * M_PI * f_hz;
-  const double x2 = 2 * sp.Xd_pp * sp.Xq_pp / (sp.Xd_pp + sp.Xq_pp);
+  const double x2 = 0.5 * (sp.Xd_pp + sp.Xq_pp);
   ShortCircuitFit fit;
   fit.Ta = x2 / (wb * Ra_pu);
   auto A = [&](double tau) {
@@ -55,7 +55,7 @@ inline ShortCircuitFit compare_with_closed_form(const std::vector<double>& t,
     std::array<std::complex<double>, 3> f1{};
     double a_model = 0, d_model = 0, w = 0;
     for (std::size_t k = 1; k < t.size(); ++k) {
-      if (t[k - 1] < a - 1e-12 || t[k] > b + 1e-12) continue;
+      if (t[k - 1] < a - 1e-9 || t[k] > b + 1e-9) continue;  // 1e-9: a CSV's 10 digits
       const double h = t[k] - t[k - 1];
       if (h <= 0) continue;
       const double tm = 0.5 * (t[k] + t[k - 1]);
