@@ -370,12 +370,13 @@ Model build_model(const io::CaseSpec& spec) {
       if (auto* sm = dynamic_cast<machines::SyncMachineEmt*>(c)) sm->set_terminal_rotation(r);
       if (auto* cm = dynamic_cast<machines::ClassicalMachineEmt*>(c)) cm->set_terminal_rotation(r);
     }
-    // A terminal voltage meter on a stray node measures a voltage of that node's tolerance.
+    // A terminal voltage meter on a stray node measures a voltage of that node's tolerance
+    // (emt_bus.cpp: 0.1 / g_stray times the absolute tolerance).
     for (int b = 0; b < static_cast<int>(m.net.buses.size()); ++b)
       if (auto* vm = dynamic_cast<grid::TerminalVoltageMeter<model::EmtTerminal>*>(
               sys.find_component("meas." + m.net.buses[b].id));
           vm && !info.bus_capacitive[b])
-        vm->set_abstol_scale(1.0 / params.stray_g_pu);
+        vm->set_abstol_scale(0.1 / params.stray_g_pu);
     // >>> TCSC EMT: the thyristor-level modules (tcsc::add_emt_tcsc, branch emttcsc) are added
     // >>> here, three phases per module on the nodes of its from and to buses, driven by act.dkb.
     for (const auto& tc : spec.tcscs)

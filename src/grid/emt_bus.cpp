@@ -13,13 +13,14 @@ EmtBus::EmtBus(std::string id, std::complex<double> v0, double omega_b, bool cap
       g_stray_(capacitive ? 0.0 : g_stray_pu) {}
 
 void EmtBus::declare(engine::Layout& l) {
-  // A stray node's voltage is its current imbalance over g_stray (v = sum i / g): its absolute
-  // tolerance is the currents' over g_stray, the same accuracy, not 1/g_stray times finer. With
-  // the currents' tolerance on it, IDA's error test on these algebraic voltages sees the
-  // Newton-level noise of the machine currents amplified by 1/g and rejects nearly every step
-  // (Kundur, rtol 1e-6: 54 000 steps per cycle).
+  // A stray node's voltage is its current imbalance over g_stray (v = sum i / g): an error δi in
+  // the currents is δi / g in v. With the currents' absolute tolerance on v, IDA's error test on
+  // these algebraic voltages demands currents 1/g times finer than their own tolerance and
+  // rejects nearly every step (Kundur, rtol 1e-6: 54 000 steps per cycle, each with an
+  // error-test failure). Their tolerance is the currents' over g with a factor of 10 in hand
+  // (0.1 / g: ~2 200 steps per cycle; 1 / g: ~1 900, 0.01 / g: rejects every step again).
   v_ = capacitive_ ? declare_phases(l, "v", engine::VarType::Differential)
-                   : declare_phases(l, "v", engine::VarType::Algebraic, 1.0 / g_stray_);
+                   : declare_phases(l, "v", engine::VarType::Algebraic, 0.1 / g_stray_);
 }
 
 void EmtBus::connect(const engine::Layout&) {

@@ -22,14 +22,16 @@ void EmtLoad::set_switched(std::complex<double> s_sw, bool closed_at_t0, double 
   has_switched_ = true;
   closed_at_t0_ = closed_at_t0;
   y_sw_ = std::conj(s_sw) / (v_pu_ * v_pu_);
-  if (closed_at_t0) set_admittance(admittance() - y_sw_);  // a rejection: the fixed part keeps the rest
+  if (closed_at_t0)
+    set_admittance(admittance() - y_sw_);  // a rejection: the fixed part keeps the rest
   switching_.add(t, closed_after);
   opened_at_.fill(std::numeric_limits<double>::quiet_NaN());
 }
 
 void EmtLoad::declare(engine::Layout& l) {
   EmtShunt::declare(l);
-  if (has_switched_ && inductive_sw()) isw_ = declare_phases(l, "isw", engine::VarType::Differential);
+  if (has_switched_ && inductive_sw())
+    isw_ = declare_phases(l, "isw", engine::VarType::Differential);
 }
 
 void EmtLoad::connect(const engine::Layout& l) {
@@ -53,9 +55,9 @@ void EmtLoad::set_phase(int p, bool closed) {
   const double g = y_sw_.real();
   terms_[k].g = closed ? g : 0.0;  // G_s v in the node's KCL
   if (!inductive_sw()) return;
-  terms_[k + 1].g = closed ? 1.0 : 0.0;                // i_s in the node's KCL
+  terms_[k + 1].g = closed ? 1.0 : 0.0;                  // i_s in the node's KCL
   terms_[k + 2].g = closed || g == 0.0 ? 0.0 : 1.0 / g;  // open: L_s i_s' + i_s / G_s = 0
-  terms_[k + 3].g = closed ? -1.0 : 0.0;                // closed: L_s i_s' = v
+  terms_[k + 3].g = closed ? -1.0 : 0.0;                 // closed: L_s i_s' = v
 }
 
 void EmtLoad::initialise(double t0, double* y, double* yp) {

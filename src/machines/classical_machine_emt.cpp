@@ -47,8 +47,8 @@ void ClassicalMachineEmt::initialise(double /*t0*/, double* y, double* yp) {
   const double d = std::arg(e), sd = std::sin(d), cd = std::cos(d);
   const double vd = v.real() * sd - v.imag() * cd, vq = v.real() * cd + v.imag() * sd;
   const double id = i.real() * sd - i.imag() * cd, iq = i.real() * cd + i.imag() * sd;
-  psi_d_p_ = vq + p_.Ra_pu * iq + l_ * id;     // ψ_d = e_q + R_a i_q, ψ' = ψ + L' i
-  psi_q_p_ = -vd - p_.Ra_pu * id + l_ * iq;    // ψ_q = −e_d − R_a i_d (= 0 up to round-off)
+  psi_d_p_ = vq + p_.Ra_pu * iq + l_ * id;   // ψ_d = e_q + R_a i_q, ψ' = ψ + L' i
+  psi_q_p_ = -vd - p_.Ra_pu * id + l_ * iq;  // ψ_q = −e_d − R_a i_d (= 0 up to round-off)
   y[var_[delta]] = d;
   y[var_[omega]] = 1.0;
   y[var_[i_d]] = id;

@@ -114,8 +114,8 @@ double max_abs(const std::vector<double>& x) {
   return m;
 }
 
-std::vector<double> rotor_angle(const io::TimeSeries& ts, const std::string& a, const std::string& b,
-                                const std::vector<double>& grid) {
+std::vector<double> rotor_angle(const io::TimeSeries& ts, const std::string& a,
+                                const std::string& b, const std::vector<double>& grid) {
   return deviation(difference(on_grid(ts, "gen." + a + ".delta_deg", grid),
                               on_grid(ts, "gen." + b + ".delta_deg", grid)));
 }
@@ -184,10 +184,11 @@ TEST(EmtVsPhasor, FaultGivesTheSameFirstSwing) {
   ASSERT_NE(f, nullptr);
   const double t_clear = *std::max_element(f->opened_at().begin(), f->opened_at().end());
   const double t_command = 0.1 + 5.0 / 60;
-  std::printf("EMT 1 s: %ld steps, %ld root events, wall %.1f s; phases open %.5f %.5f %.5f s "
-              "(command %.5f s)\n",
-              emt.result.stats.steps, emt.result.stats.root_events, emt.wall_s, f->opened_at()[0],
-              f->opened_at()[1], f->opened_at()[2], t_command);
+  std::printf(
+      "EMT 1 s: %ld steps, %ld root events, wall %.1f s; phases open %.5f %.5f %.5f s "
+      "(command %.5f s)\n",
+      emt.result.stats.steps, emt.result.stats.root_events, emt.wall_s, f->opened_at()[0],
+      f->opened_at()[1], f->opened_at()[2], t_command);
   EXPECT_GT(t_clear, t_command);
   EXPECT_LT(t_clear, t_command + 0.5 / 60 + 1e-6);  // within half a cycle of the command
 
@@ -225,11 +226,12 @@ TEST(EmtVsPhasor, FaultGivesTheSameFirstSwing) {
     return m;
   };
   const double tie_p = tie_peak(ph.ts), tie_e = tie_peak(emt.ts);
-  std::printf("first swing, phasor (same clearing) / EMT: d13 rise %.3f / %.3f deg (%.1f %%; "
-              "phasor at 5.0 cycles %.3f, EMT %+.1f %%), d12 drop %.3f / %.3f (%.1f %%), tie peak "
-              "%.2f / %.2f MW (%.1f %%)\n",
-              d13_p, d13_e, 100 * (d13_e / d13_p - 1), d13_5, 100 * (d13_e / d13_5 - 1), d12_p,
-              d12_e, 100 * (d12_e / d12_p - 1), tie_p, tie_e, 100 * (tie_e / tie_p - 1));
+  std::printf(
+      "first swing, phasor (same clearing) / EMT: d13 rise %.3f / %.3f deg (%.1f %%; "
+      "phasor at 5.0 cycles %.3f, EMT %+.1f %%), d12 drop %.3f / %.3f (%.1f %%), tie peak "
+      "%.2f / %.2f MW (%.1f %%)\n",
+      d13_p, d13_e, 100 * (d13_e / d13_p - 1), d13_5, 100 * (d13_e / d13_5 - 1), d12_p, d12_e,
+      100 * (d12_e / d12_p - 1), tie_p, tie_e, 100 * (tie_e / tie_p - 1));
   EXPECT_NEAR(d13_e / d13_p, 1.0, 0.05);
   EXPECT_NEAR(tie_e / tie_p, 1.0, 0.05);
   EXPECT_NEAR(d12_e / d12_p, 1.0, 0.10);
@@ -258,9 +260,10 @@ TEST(EmtMachineShortCircuit, CaseCurrentsFollowTheAnalyticEnvelopeAndOffset) {
   for (std::size_t k = 0; k < ts.t.size() && ts.t[k] < 0.1 - 1e-9; ++k)
     for (double i : i_abc[k]) ASSERT_LT(std::abs(i), 3e-5);
   const auto fit = test::compare_with_closed_form(ts.t, i_abc, 0.1, sp, m.Ra_pu, spec.base.f_hz);
-  std::printf("AC envelope worst %.4f, DC offset worst %.4f (relative); Td' %.3f s, Td'' %.4f s, "
-              "Ta %.3f s\n",
-              fit.worst_ac, fit.worst_dc, sp.Td_p_s, sp.Td_pp_s, fit.Ta);
+  std::printf(
+      "AC envelope worst %.4f, DC offset worst %.4f (relative); Td' %.3f s, Td'' %.4f s, "
+      "Ta %.3f s\n",
+      fit.worst_ac, fit.worst_dc, sp.Td_p_s, sp.Td_pp_s, fit.Ta);
   // The expression is approximate at the per-cent level (Kundur §3.7.3: decoupled d-axis
   // decrements, R_a left out of the AC decay, the ω ψ coupling out of the DC decay), and the
   // rotor here slows by 0.6 %: 3 %.
@@ -321,8 +324,8 @@ TEST_P(EmtCase, StartsInSteadyStateWithTheTcscsAsShortLines) {
 
 INSTANTIATE_TEST_SUITE_P(ThreeAreaAnd12Bus, EmtCase,
                          ::testing::Values("three_area/A", "three_area/B", "three_area/C",
-                                           "three_area/D", "three_area/E", "ieee12/A",
-                                           "ieee12/B", "ieee12/C"),
+                                           "three_area/D", "three_area/E", "ieee12/A", "ieee12/B",
+                                           "ieee12/C"),
                          [](const auto& info) {
                            std::string n = info.param;
                            std::replace(n.begin(), n.end(), '/', '_');
@@ -349,7 +352,8 @@ TEST(EmtDisturbances, LineFaultTripAndReclose) {
   // fault until 0.25 s, then the close command at 0.3 s finds it closed.
   EXPECT_LT(test::value_at(r.ts, 0.08, "bus.L7_8@50%.v_pu"), 1e-3);
   auto line = [&](const std::string& id) {
-    const auto* l = dynamic_cast<const grid::EmtLine*>(r.model.system->find_component("line." + id));
+    const auto* l =
+        dynamic_cast<const grid::EmtLine*>(r.model.system->find_component("line." + id));
     EXPECT_NE(l, nullptr) << id;
     return l;
   };
@@ -378,9 +382,12 @@ TEST(EmtDisturbances, LineTripOpensEachPoleAtItsCurrentZero) {
       "record: {dt: 0.001, signals: ['bus.L7_8@30.v*_pu']}\n",
       kEmt));
   ASSERT_TRUE(r.result.ok) << r.result.message;
-  const auto* near = dynamic_cast<const grid::EmtLine*>(r.model.system->find_component("line.L7_8@near"));
-  const auto* far = dynamic_cast<const grid::EmtLine*>(r.model.system->find_component("line.L7_8@far"));
-  const auto* healthy = dynamic_cast<const grid::EmtLine*>(r.model.system->find_component("line.L7_8"));
+  const auto* near =
+      dynamic_cast<const grid::EmtLine*>(r.model.system->find_component("line.L7_8@near"));
+  const auto* far =
+      dynamic_cast<const grid::EmtLine*>(r.model.system->find_component("line.L7_8@far"));
+  const auto* healthy =
+      dynamic_cast<const grid::EmtLine*>(r.model.system->find_component("line.L7_8"));
   ASSERT_TRUE(near && far && healthy);
   // A single-phase fault: phase a of the fault node collapses, b and c do not.
   EXPECT_LT(std::abs(test::value_at(r.ts, 0.07, "bus.L7_8@30.va_pu")), 1e-3);
@@ -391,8 +398,7 @@ TEST(EmtDisturbances, LineTripOpensEachPoleAtItsCurrentZero) {
   for (int p = 0; p < 3; ++p) {
     EXPECT_TRUE(within_half_cycle(near->opened_at(0, p))) << p << " " << near->opened_at(0, p);
     EXPECT_TRUE(within_half_cycle(far->opened_at(1, p))) << p << " " << far->opened_at(1, p);
-    for (int e = 0; e < 2; ++e)
-      EXPECT_TRUE(within_half_cycle(healthy->opened_at(e, p))) << e << p;
+    for (int e = 0; e < 2; ++e) EXPECT_TRUE(within_half_cycle(healthy->opened_at(e, p))) << e << p;
   }
 }
 
@@ -400,13 +406,13 @@ TEST(EmtDisturbances, LineTripOpensEachPoleAtItsCurrentZero) {
 // part's poles open at their current zeros within half a cycle; afterwards LD7 draws 75 % of
 // its constant-impedance power at the new voltage, and LD9 draws 50 MW more at its voltage.
 TEST(EmtDisturbances, LoadRejectionAndLoadStep) {
-  const EmtRunResult r = run(kundur(
-      "disturbances:\n"
-      "  - {id: R7, type: load_rejection, load: LD7, t_s: 0.05, fraction: 0.25}\n"
-      "  - {id: S9, type: load_step, load: LD9, t_s: 0.05, dp_mw: 50, dq_mvar: 10}\n"
-      "simulation: {t_end: 0.1}\n"
-      "record: {dt: 0.00025, signals: ['load.*.p_mw', 'bus.7.v_pu', 'bus.9.v_pu']}\n",
-      kEmt));
+  const EmtRunResult r =
+      run(kundur("disturbances:\n"
+                 "  - {id: R7, type: load_rejection, load: LD7, t_s: 0.05, fraction: 0.25}\n"
+                 "  - {id: S9, type: load_step, load: LD9, t_s: 0.05, dp_mw: 50, dq_mvar: 10}\n"
+                 "simulation: {t_end: 0.1}\n"
+                 "record: {dt: 0.00025, signals: ['load.*.p_mw', 'bus.7.v_pu', 'bus.9.v_pu']}\n",
+                 kEmt));
   ASSERT_TRUE(r.result.ok) << r.result.message;
   const auto* ld7 = dynamic_cast<const grid::EmtLoad*>(r.model.system->find_component("load.LD7"));
   ASSERT_NE(ld7, nullptr);
@@ -415,11 +421,14 @@ TEST(EmtDisturbances, LoadRejectionAndLoadStep) {
     EXPECT_LE(ld7->opened_at(p), 0.05 + 0.5 / 60 + 1e-6);
     EXPECT_FALSE(ld7->switched_closed(p));
   }
-  const double p7_0 = test::value_at(r.ts, 0.0, "load.LD7.p_mw"), v7_0 = test::value_at(r.ts, 0.0, "bus.7.v_pu");
-  const double p7 = test::value_at(r.ts, 0.09, "load.LD7.p_mw"), v7 = test::value_at(r.ts, 0.09, "bus.7.v_pu");
+  const double p7_0 = test::value_at(r.ts, 0.0, "load.LD7.p_mw"),
+               v7_0 = test::value_at(r.ts, 0.0, "bus.7.v_pu");
+  const double p7 = test::value_at(r.ts, 0.09, "load.LD7.p_mw"),
+               v7 = test::value_at(r.ts, 0.09, "bus.7.v_pu");
   EXPECT_NEAR(p7_0, 967.0, 1e-3);
   EXPECT_NEAR(p7 / (p7_0 * (v7 / v7_0) * (v7 / v7_0)), 0.75, 2e-3);
-  const double p9_0 = test::value_at(r.ts, 0.0, "load.LD9.p_mw"), v9_0 = test::value_at(r.ts, 0.0, "bus.9.v_pu");
+  const double p9_0 = test::value_at(r.ts, 0.0, "load.LD9.p_mw"),
+               v9_0 = test::value_at(r.ts, 0.0, "bus.9.v_pu");
   // The switched inductor closes at the command instant, so its current carries a DC offset
   // (the inrush of an R-L branch switched at an arbitrary point on wave); v times that DC is a
   // fundamental-frequency ripple in p, which a one-cycle mean removes.
@@ -482,20 +491,26 @@ TEST(EmtDisturbances, WhatIsNotAvailableIsRefusedWithItsLocation) {
   };
   refused("disturbances:\n  - {id: T, type: branch_trip, branch: T1_5, t_s: 0.1}\n",
           "disturbances[T].branch: 'T1_5' is not a line");
-  refused("disturbances:\n  - {id: F, type: bus_fault, bus: '8', t_s: 0.1, duration_s: 0.1, x_pu: 0.01}\n",
-          "disturbances[F].x_pu: fault reactance");
-  refused("disturbances:\n  - {id: S, type: load_step, load: LD7, t_s: 0.1, dp_mw: 10, dq_mvar: -5}\n",
-          "disturbances[S].dp_mw");
-  refused("controllers:\n  - {id: c, type: lead_lag, input: xfmr.T1_5.p, actuator: gen.G1.vs,\n"
-          "     lead_lag: {K: 0.01, Tw_s: 1, T1_s: 0.1, T2_s: 0.1, T3_s: 0.1, T4_s: 0.1, u_min: -1, u_max: 1}}\n",
-          "controllers[c].input");
+  refused(
+      "disturbances:\n  - {id: F, type: bus_fault, bus: '8', t_s: 0.1, duration_s: 0.1, x_pu: "
+      "0.01}\n",
+      "disturbances[F].x_pu: fault reactance");
+  refused(
+      "disturbances:\n  - {id: S, type: load_step, load: LD7, t_s: 0.1, dp_mw: 10, dq_mvar: -5}\n",
+      "disturbances[S].dp_mw");
+  refused(
+      "controllers:\n  - {id: c, type: lead_lag, input: xfmr.T1_5.p, actuator: gen.G1.vs,\n"
+      "     lead_lag: {K: 0.01, Tw_s: 1, T1_s: 0.1, T2_s: 0.1, T3_s: 0.1, T4_s: 0.1, u_min: -1, "
+      "u_max: 1}}\n",
+      "controllers[c].input");
 }
 
 // simulation.emt.zip_loads: refuse makes a load that is not constant impedance an error.
 TEST(EmtDisturbances, ZipLoadsCanBeRefused) {
   try {
-    app::build_model(io::load_case_text("extends: " + kKundur + "\nsimulation: {emt: {zip_loads: refuse}}\n",
-                                        "emt_probe.yaml", kEmt));
+    app::build_model(
+        io::load_case_text("extends: " + kKundur + "\nsimulation: {emt: {zip_loads: refuse}}\n",
+                           "emt_probe.yaml", kEmt));
     ADD_FAILURE();
   } catch (const io::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("loads[LD7].p_model"), std::string::npos) << e.what();
@@ -514,6 +529,7 @@ TEST(EmtDisturbances, EmtBlockIsCheckedByTheLoader) {
     kundur("simulation: {emt: {delta_clock: '5'}}\n");
     ADD_FAILURE();
   } catch (const io::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("simulation.emt.delta_clock"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("simulation.emt.delta_clock"), std::string::npos)
+        << e.what();
   }
 }

@@ -145,7 +145,9 @@ TEST(EmtNetwork, StartsInItsPeriodicSteadyStateAndHoldsIt) {
   const std::size_t np = names.size();
   for (std::size_t s = 0; s < run.t.size(); ++s) {
     EXPECT_NEAR(run.x[np - 2][s], pf_p("L24"), 1e-3) << "t = " << run.t[s];
-    EXPECT_NEAR(run.x[np - 1][s], pf_p("T2"), 1e-3) << "t = " << run.t[s];
+    // T2 ends at a stray node (bus 5), whose voltage carries the absolute tolerance 0.1 atol /
+    // g_stray (emt_bus.cpp), 1e-6 pu here: 300 MW through it, a few 1e-3 MW.
+    EXPECT_NEAR(run.x[np - 1][s], pf_p("T2"), 3e-3) << "t = " << run.t[s];
   }
 }
 
@@ -231,23 +233,26 @@ TEST(EmtNetwork, BoltedThreePhaseFaultCurrentEqualsThePhasorFaultCurrent) {
 }
 
 TEST(EmtNetwork, ListsWhatItDoesNotHaveYetWithFileAndLine) {
-  for (const char* file : {"three_area/A.yaml", "kundur_two_area/load_step_governors.yaml"}) {
-    auto spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/" + file);
-    Built b;
-    b.net = build_network(spec);
-    b.pf = solve_power_flow(b.net);
-    try {
-      add_emt_network(spec, b.net, b.pf, b.sys);
-      ADD_FAILURE() << file << ": no error";
-    } catch (const io::InputError& e) {
-      const std::string all = e.what();
-      if (std::string(file).find("three_area") != std::string::npos) {
-        EXPECT_NE(all.find("TCSC"), std::string::npos) << all;
-      } else {
-        EXPECT_NE(all.find("load_step is not available in EMT"), std::string::npos) << all;
-      }
-      EXPECT_NE(all.find(".yaml:"), std::string::npos) << all;
-    }
+  // A transformer trip, a fault with reactance and a line out of service to be closed: all in
+  // one error, each with its file, line and field. (TCSC modules and machines are the caller's;
+  // line faults, recloses, load steps and rejections exist.)
+  const std::string text = "extends: " + std::string(TCSIM_SOURCE_DIR) +
+                           "/cases/kundur_two_area/fault.yaml\n"
+                           "disturbances:\n"
+                           "  - {id: T, type: branch_trip, branch: T1_5, t_s: 1.2}\n"
+                           "  - {id: FX, type: bus_fault, bus: '7', t_s: 1.2, duration_s: 0.1, x_pu: 0.01}\n";
+  auto spec = io::load_case_text(text, "missing.yaml");
+  Built b;
+  b.net = build_network(spec);
+  b.pf = solve_power_flow(b.net);
+  try {
+    add_emt_network(spec, b.net, b.pf, b.sys);
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    const std::string all = e.what();
+    EXPECT_NE(all.find("missing.yaml:"), std::string::npos) << all;
+    EXPECT_NE(all.find("disturbances[T].branch: 'T1_5' is not a line"), std::string::npos) << all;
+    EXPECT_NE(all.find("disturbances[FX].x_pu: fault reactance"), std::string::npos) << all;
   }
 }
 
