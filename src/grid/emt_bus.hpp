@@ -1,6 +1,7 @@
 // Three-phase EMT node: owns the instantaneous phase voltages bus.<id>.va, vb, vc (pu of the
 // rated peak phase voltage, emt_linear.hpp); their rows are the node's KCL, filled by the devices
-// connected to it.
+// connected to it. Signals: bus.<id>.va_pu, vb_pu, vc_pu and v_pu, the space-vector magnitude
+// (the phasor |V| in a balanced steady state, so that one comparison reads both formulations).
 //
 // Index rule (docs/design.md §3): a node whose every device is inductive (a generator terminal
 // between a source and a step-up transformer) would make its KCL a constraint on differential
@@ -20,7 +21,7 @@ namespace tcsim::grid {
 class EmtBus : public EmtLinear {
  public:
   // v0: the node's positive-sequence phasor at t0 (pu), for the initial instantaneous values.
-  EmtBus(std::string id, std::complex<double> v0, double omega_b, double t0, bool capacitive,
+  EmtBus(std::string id, std::complex<double> v0, double omega_b, bool capacitive,
          double g_stray_pu);
   std::string kind() const override { return "bus"; }
   void declare(engine::Layout& l) override;
@@ -33,7 +34,7 @@ class EmtBus : public EmtLinear {
 
  private:
   std::complex<double> v0_;
-  double omega_, t0_;
+  double omega_;
   bool capacitive_;
   double g_stray_;
   Phases v_{};

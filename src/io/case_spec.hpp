@@ -9,6 +9,7 @@
 
 #include "control/controller_spec.hpp"
 #include "control/third_order_plant_spec.hpp"
+#include "grid/emt_network_params.hpp"
 #include "io/fields.hpp"
 #include "machines/classical_machine_params.hpp"
 #include "machines/exciter_dc_params.hpp"
@@ -267,6 +268,7 @@ struct SimulationSpec {
   long max_num_steps = 100000;
   long max_order = 5;  // highest BDF order (engine::SolverOptions::max_order)
   long seed = 1;
+  grid::EmtNetworkParams emt;  // the three-phase network, formulation emt only
   SourceLoc where;
   template <class V> void fields(V& v) {
     v.loc(where);
@@ -278,6 +280,7 @@ struct SimulationSpec {
     v.integer("max_num_steps", max_num_steps, {.def = 100000, .min = 1, .doc = "most IDA internal steps between two outputs (record instants, events) before the run stops with IDA_TOO_MUCH_WORK"});
     v.integer("max_order", max_order, {.def = 5, .min = 1, .max = 5, .doc = "highest BDF order IDA may use; 5 (IDA's) takes the fewest steps on the phasor and the EMT cases (measured, docs/design.md)"});
     v.integer("seed", seed, {.def = 1, .min = 0, .doc = "seed of every random source in the case"});
+    v.sub("emt", emt, {.doc = "EMT network options (formulation emt): pi sections per line, stray conductance, delta clock"});
   }
 };
 
