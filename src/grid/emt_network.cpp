@@ -73,6 +73,8 @@ const io::LineSpec& line_spec(const io::CaseSpec& spec, const std::string& id) {
 }
 
 // Nodes with a capacitance to ground in every phase (emt_bus.hpp): the others get the stray.
+// A TCSC module's capacitor sits between its two nodes (tcsc/tcsc_emt_branch.hpp): a node
+// joined by TCSCs to a capacitive node has a capacitance too, and its voltages are differential.
 std::vector<bool> capacitive_buses(const Network& net) {
   std::vector<bool> c(net.buses.size(), false);
   for (const auto& br : net.branches)
@@ -82,6 +84,12 @@ std::vector<bool> capacitive_buses(const Network& net) {
     if (sh.y0 != cplx{} && sh.y.imag() > 0) c[sh.bus] = true;
   for (const auto& ld : net.loads)
     if (ld.s.imag() < 0) c[ld.bus] = true;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& br : net.branches)
+      if (br.in_service && br.kind == Branch::Kind::Tcsc && c[br.from] != c[br.to])
+        c[br.from] = c[br.to] = grew = true;
+  }
   return c;
 }
 
@@ -123,11 +131,6 @@ EmtNetworkInfo add_emt_network(const io::CaseSpec& spec, const Network& net,
   std::vector<std::string> errors;
 
   // --- what the EMT network does not have yet
-  for (const auto& tc : spec.tcscs)
-    errors.push_back(at(tc.where, "") +
-                     fmt::format("TCSC '{}': the thyristor-level module (tcsc/tcsc_emt_module.hpp) "
-                                 "is not bound to the three-phase network yet",
-                                 tc.id));
   for (const auto& d : spec.disturbances) {
     if (d.type == "bus_fault") {
       if (d.x_pu != 0.0)
@@ -225,6 +228,15 @@ EmtNetworkInfo add_emt_network(const io::CaseSpec& spec, const Network& net,
 
   // --- which nodes have a capacitance to ground in every phase
   info.bus_capacitive = capacitive_buses(net);
+  for (const auto& tc : spec.tcscs) {
+    const auto& br = net.branches[net.branch(tc.id)];
+    if (br.in_service && !info.bus_capacitive[br.from])
+      errors.push_back(at(tc.where, "") +
+                       fmt::format("TCSC '{}': neither bus '{}' nor bus '{}' has a capacitance to "
+                                   "ground (line charging, a capacitor bank), which the module's "
+                                   "capacitor between them needs in EMT",
+                                   tc.id, tc.from, tc.to));
+  }
   for (const auto& sh : net.shunts)
     if (sh.y0 == cplx{} && sh.y.imag() > 0 && !info.bus_capacitive[sh.bus])
       errors.push_back(

@@ -12,9 +12,14 @@
 // and magnitudes are unchanged; a loop whose shifts do not close is an error naming the
 // transformer. A machine attached to a rotated bus must add r_b to its angle (bus_rotation_rad).
 //
-// Not yet available in EMT, listed in one error (file:line: field: what): TCSC modules,
-// line faults, transformer trips, recloses and branch closes, load steps and rejections, fault
-// reactance. A line's branch_trip opens each phase at its current zero (emt_line.hpp).
+// TCSC modules are not built here (grid does not include the tcsc layer): the caller adds each
+// with tcsc::add_emt_tcsc between its two nodes (tcsc/tcsc_emt_branch.hpp), at the power flow's
+// kB_ref X_C. Their nodes are capacitive (the module's capacitor joins them); a TCSC between two
+// nodes with no capacitance to ground is an error.
+//
+// Not yet available in EMT, listed in one error (file:line: field: what): line faults,
+// transformer trips, recloses and branch closes, load steps and rejections, fault reactance. A
+// line's branch_trip opens each phase at its current zero (emt_line.hpp).
 #pragma once
 
 #include <string>

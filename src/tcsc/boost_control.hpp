@@ -14,10 +14,37 @@
 // voltage and line current. Both limits are modes switched by root events (engine/limiter.hpp).
 #pragma once
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+
 #include "engine/limiter.hpp"
+#include "tcsc/tcsc_circuit.hpp"
 #include "tcsc/tcsc_params.hpp"
 
 namespace tcsim::tcsc {
+
+// The firing angle alpha_0 = pi - beta(kB_ref) (rad) a module starts at, after checking the
+// control data against the circuit: the firing limits ordered and outside the parallel
+// resonance, the dkB limits around 0, alpha_0 within the limits. One check for both
+// formulations; throws std::invalid_argument naming the field.
+inline double initial_firing_angle(const TcscSpec& spec, const TcscCircuit& circuit) {
+  const BoostControlParams& p = spec.control;
+  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (!(p.alpha_min_deg < p.alpha_max_deg)) fail("control.alpha_min_deg must be below alpha_max_deg");
+  const double a_res = circuit.alpha_resonance() * 180 / M_PI;
+  if (!(p.alpha_min_deg > a_res))
+    fail(fmt::format("control.alpha_min_deg = {} is at or inside the parallel resonance (alpha = {:.2f} deg for "
+                     "this C and L): the capacitive vernier region is alpha > {:.2f} deg",
+                     p.alpha_min_deg, a_res, a_res));
+  if (!(p.dkb_min <= 0 && p.dkb_max >= 0)) fail("control: dkb_min <= 0 <= dkb_max is required");
+  const double alpha0 = M_PI - circuit.beta_for_kb(spec.kb_ref);
+  const double a_min = p.alpha_min_deg * M_PI / 180, a_max = p.alpha_max_deg * M_PI / 180;
+  if (alpha0 < a_min || alpha0 > a_max)
+    fail(fmt::format("kb_ref = {} needs alpha = {:.3f} deg, outside [alpha_min_deg, alpha_max_deg] = [{}, {}]",
+                     spec.kb_ref, alpha0 * 180 / M_PI, p.alpha_min_deg, p.alpha_max_deg));
+  return alpha0;
+}
 
 class BoostControl {
  public:

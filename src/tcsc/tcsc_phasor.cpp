@@ -14,22 +14,8 @@ TcscPhasor::TcscPhasor(const TcscSpec& spec, std::string from_bus, std::string t
     : Block(spec.id), circuit_(spec.circuit(f_hz)), from_(std::move(from_bus)),
       to_(std::move(to_bus)), dkb_var_(std::move(dkb_var)), z_base_(z_base_ohm), s_base_(s_base_mva) {
   circuit_.validate();
-  const auto& p = spec.control;
-  auto fail = [&](const std::string& what) { throw std::invalid_argument(what); };
-  if (!(p.alpha_min_deg < p.alpha_max_deg)) fail("control.alpha_min_deg must be below alpha_max_deg");
-  const double a_res = circuit_.alpha_resonance() * 180 / M_PI;
-  if (!(p.alpha_min_deg > a_res))
-    fail(fmt::format("control.alpha_min_deg = {} is at or inside the parallel resonance (alpha = {:.2f} deg for "
-                     "this C and L): the capacitive vernier region is alpha > {:.2f} deg",
-                     p.alpha_min_deg, a_res, a_res));
-  if (!(p.dkb_min <= 0 && p.dkb_max >= 0)) fail("control: dkb_min <= 0 <= dkb_max is required");
-  const double beta0 = circuit_.beta_for_kb(spec.kb_ref);
-  const double alpha0 = M_PI - beta0;
-  const double a_min = p.alpha_min_deg * M_PI / 180, a_max = p.alpha_max_deg * M_PI / 180;
-  if (alpha0 < a_min || alpha0 > a_max)
-    fail(fmt::format("kb_ref = {} needs alpha = {:.3f} deg, outside [alpha_min_deg, alpha_max_deg] = [{}, {}]",
-                     spec.kb_ref, alpha0 * 180 / M_PI, p.alpha_min_deg, p.alpha_max_deg));
-  ctl_ = BoostControl(p, spec.kb_ref, alpha0);
+  const double alpha0 = initial_firing_angle(spec, circuit_);
+  ctl_ = BoostControl(spec.control, spec.kb_ref, alpha0);
 }
 
 void TcscPhasor::declare(engine::Layout& l) {

@@ -231,7 +231,7 @@ TEST(EmtNetwork, BoltedThreePhaseFaultCurrentEqualsThePhasorFaultCurrent) {
 }
 
 TEST(EmtNetwork, ListsWhatItDoesNotHaveYetWithFileAndLine) {
-  for (const char* file : {"three_area/A.yaml", "kundur_two_area/load_step_governors.yaml"}) {
+  for (const char* file : {"kundur_two_area/load_step_governors.yaml"}) {
     auto spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/" + file);
     Built b;
     b.net = build_network(spec);
@@ -241,13 +241,44 @@ TEST(EmtNetwork, ListsWhatItDoesNotHaveYetWithFileAndLine) {
       ADD_FAILURE() << file << ": no error";
     } catch (const io::InputError& e) {
       const std::string all = e.what();
-      if (std::string(file).find("three_area") != std::string::npos) {
-        EXPECT_NE(all.find("TCSC"), std::string::npos) << all;
-      } else {
-        EXPECT_NE(all.find("load_step is not available in EMT"), std::string::npos) << all;
-      }
+      EXPECT_NE(all.find("load_step is not available in EMT"), std::string::npos) << all;
       EXPECT_NE(all.find(".yaml:"), std::string::npos) << all;
     }
+  }
+}
+
+TEST(EmtNetwork, LeavesTheTcscsToTheCallerWithCapacitiveNodes) {
+  // The three-area case's modules (7-7a, 7-7b): the network is built without them (the caller
+  // adds tcsc::add_emt_tcsc) and both of each module's nodes have differential voltages; a
+  // module between two nodes with no capacitance to ground is an error naming it.
+  auto spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/three_area/network.yaml");
+  Built b;
+  b.net = build_network(spec);
+  b.eq = emt_equivalent_network(spec, b.net);
+  b.pf = solve_power_flow(b.eq);
+  b.info = add_emt_network(spec, b.net, b.pf, b.sys);
+  for (const char* id : {"7", "7a", "7b"}) EXPECT_TRUE(b.info.bus_capacitive[b.net.bus(id)]) << id;
+  for (const auto& comp : b.sys.components()) EXPECT_NE(comp->kind(), "tcsc");
+
+  using namespace grid::test;
+  io::CaseSpec s;
+  s.buses = {bus("1"), bus("2"), bus("3")};
+  s.lines = {line("L12", "1", "2", 0.01, 0.1), line("L34", "3", "1", 0.01, 0.1)};
+  s.generators = {generator("G1", "1", 0, 1.0, true)};
+  tcsc::TcscSpec t;
+  t.id = "T", t.from = "2", t.to = "3", t.c_uf = 87.76, t.l_mh = 12.8, t.kb_ref = 1.75;
+  s.tcscs = {t};
+  Built c;
+  c.net = build_network(s);
+  give_sources(c.net);
+  c.pf = solve_power_flow(emt_equivalent_network(s, c.net));
+  try {
+    add_emt_network(s, c.net, c.pf, c.sys);
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("TCSC 'T': neither bus '2' nor bus '3' has a capacitance"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -1,0 +1,215 @@
+#include "tcsc/tcsc_emt_branch.hpp"
+
+#include <cmath>
+#include <complex>
+
+#include "model/terminal.hpp"
+#include "tcsc/boost_control.hpp"
+#include "tcsc/tcsc_emt_boost.hpp"
+
+namespace tcsim::tcsc {
+namespace {
+
+constexpr const char* kPhase[3] = {"a", "b", "c"};
+
+// Angle of phase p in the positive sequence (0, -120, +120 degrees), as the EMT network's.
+double phase_shift(int p) {
+  return -2.0 * M_PI / 3.0 * p;
+}
+
+std::string bus_var(const std::string& bus, int p) {
+  return p == 0 ? model::bus_va(bus) : p == 1 ? model::bus_vb(bus) : model::bus_vc(bus);
+}
+
+}  // namespace
+
+TcscEmtBranch::TcscEmtBranch(std::string id, const TcscCircuit& circuit, std::string from_bus,
+                             std::string to_bus, const Bases& bases, double kb_ref,
+                             std::string phase_var, std::string alpha_var,
+                             bool start_periodic_capacitor)
+    : Block(std::move(id)),
+      circuit_(circuit),
+      from_(std::move(from_bus)),
+      to_(std::move(to_bus)),
+      phase_var_(std::move(phase_var)),
+      alpha_var_(std::move(alpha_var)),
+      has_alpha_(!alpha_var_.empty()),
+      start_periodic_capacitor_(start_periodic_capacitor),
+      kb_ref_(kb_ref),
+      beta0_(circuit.beta_for_kb(kb_ref)),
+      v_pk_kv_(std::sqrt(2.0 / 3.0) * bases.v_kv),
+      i_pk_ka_(std::sqrt(2.0) * bases.s_base_mva / (std::sqrt(3.0) * bases.v_kv)),
+      s_base_(bases.s_base_mva) {
+  circuit_.validate();
+}
+
+std::string TcscEmtBranch::line_current_var(int p) const {
+  return name() + ".i" + kPhase[p];
+}
+
+std::string TcscEmtBranch::capacitor_voltage_var(int p) const {
+  return name() + ".vc" + kPhase[p];
+}
+
+void TcscEmtBranch::declare(engine::Layout& l) {
+  auto add = [&](int local, const std::string& n, engine::VarType type) {
+    var_[local] = l.add(name() + "." + n, type);
+    eq_[local] = var_[local];
+  };
+  for (int p = 0; p < 3; ++p) {
+    add(VC + p, std::string("vc") + kPhase[p], engine::VarType::Algebraic);
+    add(IL + p, std::string("il") + kPhase[p], engine::VarType::Differential);
+    add(I + p, std::string("i") + kPhase[p], engine::VarType::Algebraic);
+  }
+}
+
+void TcscEmtBranch::connect(const engine::Layout& l) {
+  for (int p = 0; p < 3; ++p) {
+    var_[VF + p] = l.require(bus_var(from_, p), name());
+    var_[VT + p] = l.require(bus_var(to_, p), name());
+    eq_[9 + p] = var_[VF + p];
+    eq_[12 + p] = var_[VT + p];
+  }
+  var_[PHASE] = l.require(phase_var_, name());
+  // Without a firing order the local ALPHA stands on the phase: the residual never reads it.
+  var_[ALPHA] = has_alpha_ ? l.require(alpha_var_, name()) : var_[PHASE];
+}
+
+double TcscEmtBranch::theta(double t, const double* y, int p) const {
+  return circuit_.omega() * t + y[var_[PHASE]] + phase_shift(p);
+}
+
+void TcscEmtBranch::initialise(double /*t0*/, double* y, double* yp) {
+  const double w = circuit_.omega();
+  // Positive-sequence phasors of the node voltages at t0 (cosine reference at t0, pu), from the
+  // nodes' instantaneous values and derivatives: v = Re(V), v' = Re(j omega V).
+  std::complex<double> dv = 0;
+  for (int p = 0; p < 3; ++p) {
+    const std::complex<double> vf(y[var_[VF + p]], -yp[var_[VF + p]] / w),
+        vt(y[var_[VT + p]], -yp[var_[VT + p]] / w);
+    dv += (vf - vt) * std::polar(1.0, -phase_shift(p)) / 3.0;
+  }
+  // The power flow's line current through X = kB_ref X_C (capacitive): I = dV / (-j X), kA.
+  const double x_ohm = kb_ref_ * circuit_.xc_ohm();
+  const std::complex<double> i0 = dv * v_pk_kv_ / std::complex<double>(0.0, -x_ohm);
+  const double i_peak = std::abs(i0);
+  // theta = omega t0 + phi with i_a = I cos(theta): the PLL locks there (pll.hpp).
+  const double theta0 = std::arg(i0);
+  // At kB_ref: the boost control, initialised after this, starts its order there too.
+  const double beta = beta0_;
+  for (int p = 0; p < 3; ++p) {
+    const double th = theta0 + phase_shift(p);
+    const auto st = circuit_.periodic_state(beta, i_peak, th);
+    const double i_line = i_peak * std::cos(th), di_line = -w * i_peak * std::sin(th);
+    valve_[p].set_mode(!st.conducting ? ThyristorPair::Mode::Blocked
+                       : st.i_l > 0   ? ThyristorPair::Mode::Forward
+                                      : ThyristorPair::Mode::Reverse);
+    // The last gate pulse: this crossing's if its interval has begun, else the previous one.
+    const long k = std::lround(th / M_PI);
+    last_fired_[p] = th - k * M_PI >= -beta ? k : k - 1;
+    y[var_[IL + p]] = st.i_l;
+    yp[var_[IL + p]] = valve_[p].conducting() ? st.v_c / circuit_.l_h : 0.0;
+    double vc = v_pk_kv_ * (y[var_[VF + p]] - y[var_[VT + p]]);
+    double dvc = v_pk_kv_ * (yp[var_[VF + p]] - yp[var_[VT + p]]);
+    if (start_periodic_capacitor_) {
+      vc = st.v_c;
+      dvc = (i_line - st.i_l) / circuit_.c_f;
+      y[var_[VT + p]] = y[var_[VF + p]] - vc / v_pk_kv_;
+      yp[var_[VT + p]] = yp[var_[VF + p]] - dvc / v_pk_kv_;
+    }
+    y[var_[VC + p]] = vc;
+    yp[var_[VC + p]] = dvc;
+    y[var_[I + p]] = circuit_.c_f * dvc + st.i_l;
+    yp[var_[I + p]] = di_line;
+  }
+  // The PLL, initialised next from these currents, locks at the same angle theta0.
+}
+
+void TcscEmtBranch::roots(double t, const double* y, const double*, double* g) const {
+  const double beta = beta_at(y);
+  for (int p = 0; p < 3; ++p) {
+    g[p] = std::sin(theta(t, y, p) + beta);
+    g[3 + p] = valve_[p].conducting() ? y[var_[IL + p]] : 1.0;
+  }
+}
+
+bool TcscEmtBranch::on_root(int i, int direction, double t, double* y, double* yp) {
+  if (i < 3) {
+    const double beta = beta_at(y);
+    if (beta <= 0 || !valve_[i].fire(y[var_[VC + i]])) return false;
+    last_fired_[i] = std::lround((theta(t, y, i) + beta) / M_PI);
+    yp[var_[IL + i]] = y[var_[VC + i]] / circuit_.l_h;
+    return true;
+  }
+  const int p = i - 3;
+  if (!valve_[p].current_zero(direction)) return false;
+  y[var_[IL + p]] = 0.0;
+  yp[var_[IL + p]] = 0.0;
+  return true;
+}
+
+bool TcscEmtBranch::settle_modes(double t, const double* y, const double*) {
+  // A gate pulse the order jumped over: theta_p is past k pi - beta but before the voltage zero
+  // k pi, and crossing k has not been fired.
+  const double beta = beta_at(y);
+  if (beta <= 0) return false;
+  bool changed = false;
+  for (int p = 0; p < 3; ++p) {
+    if (valve_[p].conducting()) continue;
+    const double th = theta(t, y, p);
+    const long k = crossing(th, beta);
+    if (k == last_fired_[p] || th >= k * M_PI) continue;
+    if (valve_[p].fire(y[var_[VC + p]])) {
+      last_fired_[p] = k;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+void TcscEmtBranch::signal_names(std::vector<std::string>& names) const {
+  const std::string n = name() + ".";
+  for (int p = 0; p < 3; ++p) names.push_back(n + "vc" + kPhase[p] + "_kv");
+  for (int p = 0; p < 3; ++p) names.push_back(n + "i" + kPhase[p] + "_ka");
+  for (int p = 0; p < 3; ++p) names.push_back(n + "il" + kPhase[p] + "_ka");
+  names.push_back(n + "p_mw");
+  names.push_back(n + "p_to_mw");
+}
+
+void TcscEmtBranch::signals(double, const double* y, const double*, double* out) const {
+  // Instantaneous three-phase power, (2/3) S sum v i in the network's pu (grid/emt_linear.hpp).
+  double pf = 0, pt = 0;
+  for (int p = 0; p < 3; ++p) {
+    out[p] = y[var_[VC + p]];
+    out[3 + p] = y[var_[I + p]];
+    out[6 + p] = y[var_[IL + p]];
+    const double i_pu = y[var_[I + p]] / i_pk_ka_;
+    pf += y[var_[VF + p]] * i_pu;
+    pt -= y[var_[VT + p]] * i_pu;
+  }
+  out[9] = 2.0 / 3.0 * s_base_ * pf;
+  out[10] = 2.0 / 3.0 * s_base_ * pt;
+}
+
+EmtTcscParts add_emt_tcsc(engine::System& sys, const TcscSpec& spec, double v_kv, double s_base_mva,
+                          double f_hz, const std::string& dkb_var, const EmtTcscOptions& options) {
+  const TcscCircuit c = spec.circuit(f_hz);
+  c.validate();
+  initial_firing_angle(spec, c);  // the phasor model's checks of the control data
+  EmtTcscParts parts;
+  const std::string pll_id = spec.id;
+  const std::string phase_var = "pll." + pll_id + ".phi";
+  const std::string alpha_var = "tcsc." + spec.id + ".alpha";
+  parts.branch = &sys.emplace<TcscEmtBranch>(
+      spec.id, c, spec.from, spec.to, TcscEmtBranch::Bases{v_kv, s_base_mva}, spec.kb_ref,
+      phase_var, alpha_var, options.start_periodic_capacitor);
+  std::vector<std::string> currents;
+  for (int p = 0; p < 3; ++p) currents.push_back(parts.branch->line_current_var(p));
+  parts.pll = &sys.emplace<SrfPll>(pll_id, options.pll, c.omega(), currents);
+  parts.boost = &sys.emplace<TcscEmtBoost>(spec.id, c, spec.control, spec.kb_ref,
+                                           parts.branch->capacitor_voltage_var(0), currents[0],
+                                           phase_var, dkb_var);
+  return parts;
+}
+
+}  // namespace tcsim::tcsc
