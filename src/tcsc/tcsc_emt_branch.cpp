@@ -172,6 +172,7 @@ void TcscEmtBranch::signal_names(std::vector<std::string>& names) const {
   for (int p = 0; p < 3; ++p) names.push_back(n + "vc" + kPhase[p] + "_kv");
   for (int p = 0; p < 3; ++p) names.push_back(n + "i" + kPhase[p] + "_ka");
   for (int p = 0; p < 3; ++p) names.push_back(n + "il" + kPhase[p] + "_ka");
+  for (int p = 0; p < 3; ++p) names.push_back(n + "valve" + kPhase[p]);
   names.push_back(n + "p_mw");
   names.push_back(n + "p_to_mw");
 }
@@ -187,8 +188,12 @@ void TcscEmtBranch::signals(double, const double* y, const double*, double* out)
     pf += y[var_[VF + p]] * i_pu;
     pt -= y[var_[VT + p]] * i_pu;
   }
-  out[9] = 2.0 / 3.0 * s_base_ * pf;
-  out[10] = 2.0 / 3.0 * s_base_ * pt;
+  for (int p = 0; p < 3; ++p)
+    out[9 + p] = valve_[p].mode() == ThyristorPair::Mode::Forward   ? 1.0
+                 : valve_[p].mode() == ThyristorPair::Mode::Reverse ? -1.0
+                                                                    : 0.0;
+  out[12] = 2.0 / 3.0 * s_base_ * pf;
+  out[13] = 2.0 / 3.0 * s_base_ * pt;
 }
 
 EmtTcscParts add_emt_tcsc(engine::System& sys, const TcscSpec& spec, double v_kv, double s_base_mva,

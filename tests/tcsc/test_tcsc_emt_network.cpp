@@ -323,3 +323,28 @@ TEST(TcscEmtNetwork, BoostFollowsADkbStepWithThePiTimeConstantLikeThePhasorTwin)
     }
   }
 }
+
+TEST(TcscEmtNetwork, AFiringOrderJumpingPastTheAngleFiresAtOnce) {
+  // dkB = +0.5 moves the order by Kp * 0.5 = 5 degrees at once, to the limit alpha_min = 148
+  // degrees (beta 28 -> 32 degrees). Stepped when phase a is at 30 degrees before its voltage
+  // zero, its gate pulse at -32 degrees lies behind: the valve fires at the step (late, still
+  // forward biased) instead of skipping the half cycle.
+  EmtRig rig;
+  std::vector<double> y(rig.sys.size()), yp(rig.sys.size());
+  rig.sys.initialise(y, yp);
+  const double w = 2 * M_PI * kF, phi0 = y[rig.sys.layout().find("pll.T.phi")];
+  const double lead = 30 * M_PI / 180;
+  const double k = std::ceil((w * 0.3 + phi0 + lead) / M_PI);
+  const double t_s = (k * M_PI - lead - phi0) / w, t_zero = t_s + lead / w;
+  rig.dkb->add_step(t_s, 0.5);
+  const auto s = run(rig.sys, t_zero + 0.25 * kPeriod, kPeriod / 720,
+                     {"tcsc.T.valvea", "tcsc.T.alpha_deg", "pll.T.phase_deg"}, 1e-6, 1e-8);
+  ASSERT_TRUE(s.result.ok) << s.result.message;
+  // The PLL still where the start put it (so the step did land 30 degrees before the zero).
+  const double drift = std::remainder(value_at(s, 2, t_s) * M_PI / 180 - phi0, 2 * M_PI);
+  EXPECT_LT(std::fabs(drift), 0.5 * M_PI / 180);
+  EXPECT_EQ(value_at(s, 0, t_s - kPeriod / 720), 0.0) << "blocked before the step";
+  EXPECT_NEAR(value_at(s, 1, t_s + kPeriod / 720), 148.0, 1e-6) << "order on its limit";
+  EXPECT_NE(value_at(s, 0, t_s + kPeriod / 720), 0.0) << "fired at the step";
+  EXPECT_NE(value_at(s, 0, t_zero), 0.0) << "conducting through the voltage zero";
+}
