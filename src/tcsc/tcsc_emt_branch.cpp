@@ -17,6 +17,10 @@ double phase_shift(int p) {
   return -2.0 * M_PI / 3.0 * p;
 }
 
+// A gate pulse this close to the voltage zero (alpha = 180 degrees, kB = 1) conducts nothing:
+// the valve stays blocked rather than switching twice for no current.
+constexpr double kMinBeta = 1e-6;
+
 std::string bus_var(const std::string& bus, int p) {
   return p == 0 ? model::bus_va(bus) : p == 1 ? model::bus_vb(bus) : model::bus_vc(bus);
 }
@@ -136,7 +140,7 @@ void TcscEmtBranch::roots(double t, const double* y, const double*, double* g) c
 bool TcscEmtBranch::on_root(int i, int direction, double t, double* y, double* yp) {
   if (i < 3) {
     const double beta = beta_at(y);
-    if (beta <= 0 || !valve_[i].fire(y[var_[VC + i]])) return false;
+    if (beta < kMinBeta || !valve_[i].fire(y[var_[VC + i]])) return false;
     last_fired_[i] = std::lround((theta(t, y, i) + beta) / M_PI);
     yp[var_[IL + i]] = y[var_[VC + i]] / circuit_.l_h;
     return true;
@@ -152,7 +156,7 @@ bool TcscEmtBranch::settle_modes(double t, const double* y, const double*) {
   // A gate pulse the order jumped over: theta_p is past k pi - beta but before the voltage zero
   // k pi, and crossing k has not been fired.
   const double beta = beta_at(y);
-  if (beta <= 0) return false;
+  if (beta < kMinBeta) return false;
   bool changed = false;
   for (int p = 0; p < 3; ++p) {
     if (valve_[p].conducting()) continue;
