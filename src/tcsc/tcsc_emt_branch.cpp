@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 
+#include "engine/instant.hpp"
 #include "model/terminal.hpp"
 #include "tcsc/boost_control.hpp"
 #include "tcsc/tcsc_emt_boost.hpp"
@@ -30,7 +31,7 @@ std::string bus_var(const std::string& bus, int p) {
 TcscEmtBranch::TcscEmtBranch(std::string id, const TcscCircuit& circuit, std::string from_bus,
                              std::string to_bus, const Bases& bases, double kb_ref,
                              std::string phase_var, std::string alpha_var,
-                             bool start_periodic_capacitor)
+                             bool start_periodic_capacitor, double alpha_guard_rad)
     : Block(std::move(id)),
       circuit_(circuit),
       from_(std::move(from_bus)),
@@ -43,7 +44,8 @@ TcscEmtBranch::TcscEmtBranch(std::string id, const TcscCircuit& circuit, std::st
       beta0_(circuit.beta_for_kb(kb_ref)),
       v_pk_kv_(std::sqrt(2.0 / 3.0) * bases.v_kv),
       i_pk_ka_(std::sqrt(2.0) * bases.s_base_mva / (std::sqrt(3.0) * bases.v_kv)),
-      s_base_(bases.s_base_mva) {
+      s_base_(bases.s_base_mva),
+      alpha_guard_(alpha_guard_rad) {
   circuit_.validate();
 }
 
@@ -83,7 +85,7 @@ double TcscEmtBranch::theta(double t, const double* y, int p) const {
   return circuit_.omega() * t + y[var_[PHASE]] + phase_shift(p);
 }
 
-void TcscEmtBranch::initialise(double /*t0*/, double* y, double* yp) {
+void TcscEmtBranch::initialise(double t0, double* y, double* yp) {
   const double w = circuit_.omega();
   // Positive-sequence phasors of the node voltages at t0 (cosine reference at t0, pu), from the
   // nodes' instantaneous values and derivatives: v = Re(V), v' = Re(j omega V).
@@ -111,6 +113,8 @@ void TcscEmtBranch::initialise(double /*t0*/, double* y, double* yp) {
     // The last gate pulse: this crossing's if its interval has begun, else the previous one.
     const long k = std::lround(th / M_PI);
     last_fired_[p] = th - k * M_PI >= -beta ? k : k - 1;
+    t_vzero_[p] = t0 - (th - std::floor(th / M_PI) * M_PI) / w;  // theta_p = k pi: v_C = 0
+    held_[p] = false;
     y[var_[IL + p]] = st.i_l;
     yp[var_[IL + p]] = valve_[p].conducting() ? st.v_c / circuit_.l_h : 0.0;
     double vc = v_pk_kv_ * (y[var_[VF + p]] - y[var_[VT + p]]);
@@ -134,16 +138,54 @@ void TcscEmtBranch::roots(double t, const double* y, const double*, double* g) c
   for (int p = 0; p < 3; ++p) {
     g[p] = std::sin(theta(t, y, p) + beta);
     g[3 + p] = valve_[p].conducting() ? y[var_[IL + p]] : 1.0;
+    g[6 + p] = y[var_[VC + p]];
   }
+}
+
+bool TcscEmtBranch::gate_pulse(int p, double t, long k, const double* y) {
+  if (alpha_guard_ > 0 && t < guard_release(p) && !engine::same_instant(t, guard_release(p))) {
+    held_[p] = true;
+    return false;
+  }
+  held_[p] = false;
+  if (!valve_[p].fire(y[var_[VC + p]])) return false;
+  last_fired_[p] = k;
+  return true;
+}
+
+double TcscEmtBranch::next_event_time(double t) const {
+  double next = engine::kNever;
+  for (int p = 0; p < 3; ++p)
+    if (held_[p] && guard_release(p) > t) next = std::min(next, guard_release(p));
+  return next;
+}
+
+bool TcscEmtBranch::on_time_event(double t, double* y, double* yp) {
+  bool fired = false;
+  const double beta = beta_at(y);
+  for (int p = 0; p < 3; ++p) {
+    if (!held_[p] || !engine::same_instant(t, guard_release(p))) continue;
+    held_[p] = false;
+    if (valve_[p].conducting() || beta < kMinBeta) continue;
+    if (gate_pulse(p, t, crossing(theta(t, y, p), beta), y)) {
+      yp[var_[IL + p]] = y[var_[VC + p]] / circuit_.l_h;
+      fired = true;
+    }
+  }
+  return fired;
 }
 
 bool TcscEmtBranch::on_root(int i, int direction, double t, double* y, double* yp) {
   if (i < 3) {
     const double beta = beta_at(y);
-    if (beta < kMinBeta || !valve_[i].fire(y[var_[VC + i]])) return false;
-    last_fired_[i] = std::lround((theta(t, y, i) + beta) / M_PI);
+    if (beta < kMinBeta || valve_[i].conducting()) return false;
+    if (!gate_pulse(i, t, std::lround((theta(t, y, i) + beta) / M_PI), y)) return false;
     yp[var_[IL + i]] = y[var_[VC + i]] / circuit_.l_h;
     return true;
+  }
+  if (i >= 6) {  // the capacitor voltage's zero: what the guard counts from
+    t_vzero_[i - 6] = t;
+    return false;
   }
   const int p = i - 3;
   if (!valve_[p].current_zero(direction)) return false;
@@ -162,11 +204,8 @@ bool TcscEmtBranch::settle_modes(double t, const double* y, const double*) {
     if (valve_[p].conducting()) continue;
     const double th = theta(t, y, p);
     const long k = crossing(th, beta);
-    if (k == last_fired_[p] || th >= k * M_PI) continue;
-    if (valve_[p].fire(y[var_[VC + p]])) {
-      last_fired_[p] = k;
-      changed = true;
-    }
+    if (k == last_fired_[p] || th >= k * M_PI || held_[p]) continue;
+    changed = gate_pulse(p, t, k, y) || changed;
   }
   return changed;
 }
@@ -211,7 +250,8 @@ EmtTcscParts add_emt_tcsc(engine::System& sys, const TcscSpec& spec, double v_kv
   const std::string alpha_var = "tcsc." + spec.id + ".alpha";
   parts.branch = &sys.emplace<TcscEmtBranch>(
       spec.id, c, spec.from, spec.to, TcscEmtBranch::Bases{v_kv, s_base_mva}, spec.kb_ref,
-      phase_var, alpha_var, options.start_periodic_capacitor);
+      phase_var, alpha_var, options.start_periodic_capacitor,
+      options.alpha_guard ? spec.control.alpha_min_deg * M_PI / 180 : 0.0);
   std::vector<std::string> currents;
   for (int p = 0; p < 3; ++p) currents.push_back(parts.branch->line_current_var(p));
   parts.pll = &sys.emplace<SrfPll>(pll_id, options.pll, c.omega(), currents);

@@ -31,6 +31,14 @@
 // then given late, at the restart (settle_modes), as a firing controller would, while the valve
 // is still forward biased for that half cycle.
 //
+// Minimum firing angle against the capacitor voltage itself (alpha_guard, the control's
+// alpha_min): a gate pulse earlier than alpha_guard after the last actual zero crossing of v_C
+// (root of v_C) is held back until that instant (a timed event). In steady state the PLL's
+// angle puts the pulse at alpha >= alpha_min and the guard never acts; after a disturbance the
+// PLL's angle lags or leads the actual voltage, and a pulse placed by it alone could fire beyond
+// the parallel resonance, where the module turns inductive and the boost control's sign reverses
+// (it then advances the firing further: latch-up at alpha_min, measured without the guard).
+//
 // Start (t0): from the power flow at kB_ref (the network placed the module at X = kB_ref X_C):
 // the line-current phasor I = (V_from - V_to)/(-j kB_ref X_C) from the node voltages at t0 (each
 // node's phasor from its value and derivative, v - j v'/omega), then per phase the closed-form
@@ -70,7 +78,8 @@ class TcscEmtBranch : public engine::Block<TcscEmtBranch, 17, 15> {
   // alpha_var empty: fired at the fixed angle pi - beta(kb_ref) (open loop).
   TcscEmtBranch(std::string id, const TcscCircuit& circuit, std::string from_bus,
                 std::string to_bus, const Bases& bases, double kb_ref, std::string phase_var,
-                std::string alpha_var = {}, bool start_periodic_capacitor = true);
+                std::string alpha_var = {}, bool start_periodic_capacitor = true,
+                double alpha_guard_rad = 0);
   std::string kind() const override { return "tcsc"; }
   void declare(engine::Layout& l) override;
   void connect(const engine::Layout& l) override;
@@ -80,12 +89,16 @@ class TcscEmtBranch : public engine::Block<TcscEmtBranch, 17, 15> {
   template <class S>
   void eval(double t, const S* x, const S* xp, S* f) const;
 
-  int num_roots() const override { return 6; }  // [0, 3) gate pulses, [3, 6) current zeros
+  // [0, 3) gate pulses, [3, 6) valve-current zeros, [6, 9) capacitor-voltage zeros
+  int num_roots() const override { return 9; }
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override {
-    return i < 3 ? 0 : valve_[i - 3].turn_off_direction();
+    return i >= 3 && i < 6 ? valve_[i - 3].turn_off_direction() : 0;
   }
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // Gate pulses held back by the minimum-firing-angle guard.
+  double next_event_time(double t) const override;
+  bool on_time_event(double t, double* y, double* yp) override;
   bool settle_modes(double t, const double* y, const double* yp) override;
 
   void signal_names(std::vector<std::string>& names) const override;
@@ -115,6 +128,12 @@ class TcscEmtBranch : public engine::Block<TcscEmtBranch, 17, 15> {
   double v_pk_kv_, i_pk_ka_, s_base_;
   std::array<ThyristorPair, 3> valve_;
   std::array<long, 3> last_fired_{};  // crossing index of each phase's last gate pulse
+  double alpha_guard_;                // rad, 0: no guard
+  std::array<double, 3> t_vzero_{};   // last zero crossing of each phase's capacitor voltage
+  std::array<bool, 3> held_{};        // a gate pulse waits for the guard
+  double guard_release(int p) const { return t_vzero_[p] + alpha_guard_ / circuit_.omega(); }
+  // Gives phase p's gate pulse now (crossing k) unless the guard holds it; true if it fired.
+  bool gate_pulse(int p, double t, long k, const double* y);
 };
 
 template <class S>
@@ -139,6 +158,7 @@ struct EmtTcscParts {
 struct EmtTcscOptions {
   PllParams pll;
   bool start_periodic_capacitor = true;  // see TcscEmtBranch
+  bool alpha_guard = true;  // minimum firing angle alpha_min against the actual v_C zero
 };
 
 // Adds TCSC `spec` between the EMT nodes bus.<from>.va/vb/vc and bus.<to>.va/vb/vc, whose

@@ -181,7 +181,8 @@ struct PhasorRig {
 
 TEST(TcscEmtNetwork, HoldsItsSteadyStateWithTheValvesSwitching) {
   EmtRig rig;
-  const std::vector<std::string> names = {"tcsc.T.kb", "tcsc.T.alpha_deg", "tcsc.T.p_mw"};
+  const std::vector<std::string> names = {"tcsc.T.kb", "tcsc.T.alpha_deg", "tcsc.T.p_mw",
+                                          "pll.T.freq_hz"};
   const double t_end = 1.0, t_settled = 0.25;
   const auto s = run(rig.sys, t_end, kPeriod / 64, names, 1e-6, 1e-8);
   ASSERT_TRUE(s.result.ok) << s.result.message;
@@ -190,8 +191,10 @@ TEST(TcscEmtNetwork, HoldsItsSteadyStateWithTheValvesSwitching) {
   // Start-up (t < t_settled) and settled deviations: kB from its reference, alpha from its
   // closed-form start and (settled) from its final value, cycle-mean P from the power flow.
   double dkb[2] = {}, dalpha[2] = {}, dp[2] = {};
+  double df = 0;
   for (std::size_t j = 0; j < s.t.size(); ++j) {
     const int late = s.t[j] >= t_settled;
+    if (late) df = std::max(df, std::fabs(s.x[3][j] - kF));
     dkb[late] = std::max(dkb[late], std::fabs(s.x[0][j] - 1.75));
     dalpha[late] = std::max(dalpha[late], std::fabs(s.x[1][j] - (late ? alpha_end : alpha0)));
   }
@@ -201,6 +204,7 @@ TEST(TcscEmtNetwork, HoldsItsSteadyStateWithTheValvesSwitching) {
   }
   const auto& st = s.result.stats;
   const double cycles = t_end * kF;
+  std::printf("PLL frequency within %.4f Hz of 60 Hz after %.2f s\n", df, t_settled);
   std::printf(
       "EMT TCSC network, %.1f s, P(power flow) %.3f MW. Before / after %.2f s: |kB - 1.75| "
       "%.2e / %.2e, |alpha - alpha0| %.3f deg / |alpha - alpha(end)| %.4f deg, cycle-mean |P - "
@@ -210,8 +214,10 @@ TEST(TcscEmtNetwork, HoldsItsSteadyStateWithTheValvesSwitching) {
       t_end, p0, t_settled, dkb[0], dkb[1], dalpha[0], dalpha[1], dp[0], dp[1], alpha_end - alpha0,
       st.steps, st.steps / cycles, st.root_events, st.root_events / cycles, st.reinits,
       st.consistency_solves, s.wall_s, 1e6 * s.wall_s / std::max(1L, st.root_events));
-  // Three phases x (gate pulse + current zero) x 2 half cycles, and two DFT banks, per cycle.
-  EXPECT_NEAR(st.root_events / cycles, 14.0, 0.2);
+  // Restarts: three phases x (gate pulse + current zero) x 2 half cycles, and two DFT banks,
+  // per cycle; the six capacitor-voltage zeros (the firing guard's reference) stop IDA only.
+  EXPECT_NEAR(st.reinits / cycles, 14.0, 0.2);
+  EXPECT_NEAR(st.root_events / cycles, 20.0, 0.2);
   // What is left of the start-up transient (rtol 1e-6; measured 9.3e-3, 0.094 deg, 0.76 MW,
   // largest over the first cycles): the periodic start leaves the harmonics of the rest of the
   // network to build up (tcsc_emt_branch.hpp). Starting the capacitor at the sinusoidal node
@@ -226,6 +232,8 @@ TEST(TcscEmtNetwork, HoldsItsSteadyStateWithTheValvesSwitching) {
   EXPECT_LT(dkb[1], 1e-3);
   EXPECT_LT(dalpha[1], 0.005);
   EXPECT_LT(dp[1] / p0, 2e-4);
+  // The PLL's frequency ripples with the harmonics of the line current (measured 0.068 Hz).
+  EXPECT_LT(df, 0.1);
 }
 
 TEST(TcscEmtNetwork, FundamentalPowerEqualsThePhasorTwin) {
@@ -347,4 +355,40 @@ TEST(TcscEmtNetwork, AFiringOrderJumpingPastTheAngleFiresAtOnce) {
   EXPECT_NEAR(value_at(s, 1, t_s + kPeriod / 720), 148.0, 1e-6) << "order on its limit";
   EXPECT_NE(value_at(s, 0, t_s + kPeriod / 720), 0.0) << "fired at the step";
   EXPECT_NE(value_at(s, 0, t_zero), 0.0) << "conducting through the voltage zero";
+}
+
+TEST(TcscEmtNetwork, RecoversFromABoltedFaultAtAnyNode) {
+  // Bolted three-phase-to-ground faults for 3 cycles (as three-area case A's at bus 7, the
+  // module's node) at each node: the valves keep switching through them; after the fault the
+  // PLL is back at 60 Hz and the boost returns to its reference with the PI's slow loop. Without
+  // the minimum-firing-angle guard (tcsc_emt_branch.hpp) three of these four runs latch up at
+  // alpha_min with the module inductive (measured kB -2.5 ... -0.4, the PLL at 43-90 Hz).
+  for (const char* bus : {"1", "2", "3", "4"}) {
+    EmtRig probe;
+    io::CaseSpec spec = probe.spec;
+    io::DisturbanceSpec f;
+    f.id = "F", f.type = "bus_fault", f.bus = bus, f.t_s = 0.1, f.phases = "abcg";
+    f.duration_cycles = 3;
+    spec.disturbances = {f};
+    grid::Network net = grid::build_network(spec);
+    for (auto& g : net.generators) g.z2 = kZsource;
+    const auto pf = grid::solve_power_flow(grid::emt_equivalent_network(spec, net));
+    engine::System sys;
+    grid::add_emt_network(spec, net, pf, sys);
+    tcsc::add_emt_tcsc(sys, spec.tcscs[0], 230.0, 100.0, kF);
+    sys.finalise();
+    const auto s = run(sys, 3.0, kPeriod / 32, {"tcsc.T.kb", "pll.T.freq_hz"}, 1e-6, 1e-8);
+    ASSERT_TRUE(s.result.ok) << s.result.message;
+    double df = 0;
+    for (std::size_t j = 0; j < s.t.size(); ++j)
+      if (s.t[j] > 1.0) df = std::max(df, std::fabs(s.x[1][j] - kF));
+    const double e2 = std::fabs(value_at(s, 0, 2.0) - 1.75), e3 = std::fabs(s.x[0].back() - 1.75);
+    std::printf(
+        "fault at bus %s: |kB - 1.75| %.4f at 2 s, %.4f at 3 s; PLL within %.3f Hz of 60 "
+        "after 1 s\n",
+        bus, e2, e3, df);
+    EXPECT_LT(df, 0.1) << bus;  // measured 0.066 Hz: the ripple of the harmonics
+    EXPECT_LT(e3, e2) << bus;   // still recovering (measured 0.21 -> 0.07 for the slowest)
+    EXPECT_LT(e3, 0.1) << bus;
+  }
 }
