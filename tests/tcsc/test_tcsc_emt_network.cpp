@@ -392,3 +392,22 @@ TEST(TcscEmtNetwork, RecoversFromABoltedFaultAtAnyNode) {
     EXPECT_LT(e3, 0.1) << bus;
   }
 }
+
+TEST(TcscEmtNetwork, RejectsWhatThePhasorModelRejects) {
+  // The same data checks as TcscPhasor (initial_firing_angle): firing limits inside the
+  // resonance (144.04 degrees for the paper's module), kB_ref outside the firing limits.
+  EmtRig rig;
+  tcsc::TcscSpec bad = rig.spec.tcscs[0];
+  bad.control.alpha_min_deg = 140;
+  engine::System sys;
+  EXPECT_THROW(tcsc::add_emt_tcsc(sys, bad, 230, 100, kF), std::invalid_argument);
+  bad = rig.spec.tcscs[0];
+  bad.kb_ref = 3.5;  // needs alpha = 146.6 degrees < alpha_min = 148
+  try {
+    tcsc::add_emt_tcsc(sys, bad, 230, 100, kF);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("kb_ref = 3.5 needs alpha"), std::string::npos)
+        << e.what();
+  }
+}
