@@ -86,7 +86,7 @@ Cost run_corridors(int modules, double kb_ref, double t_end) {
   Cost c;
   const auto start = std::chrono::steady_clock::now();
   const double cpu0 = cpu_now();
-  if (!sim.make_consistent(0.0, y, yp).empty()) return c;
+  if (!tcsc::make_emt_start_consistent(sys, 0.0, y, yp).empty()) return c;
   const auto r = sim.run(0.0, t_end, y, yp, {});
   c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   c.cpu_s = cpu_now() - cpu0;

@@ -4,6 +4,7 @@
 #include <complex>
 
 #include "engine/instant.hpp"
+#include "engine/simulator.hpp"
 #include "model/terminal.hpp"
 #include "tcsc/boost_control.hpp"
 #include "tcsc/tcsc_emt_boost.hpp"
@@ -259,6 +260,22 @@ EmtTcscParts add_emt_tcsc(engine::System& sys, const TcscSpec& spec, double v_kv
                                            parts.branch->capacitor_voltage_var(0), currents[0],
                                            phase_var, dkb_var);
   return parts;
+}
+
+std::string make_emt_start_consistent(engine::System& sys, double t0, std::vector<double>& y,
+                                      std::vector<double>& yp) {
+  // First at the engine's default tolerances, which moves the node derivatives; the remaining
+  // small residuals (the PLL's rows: its error moved with the line currents) pass IDA's
+  // convergence test there, and are solved by fresh solves at tight tolerances.
+  std::string err = engine::Simulator(sys, engine::SolverOptions{}).make_consistent(t0, y, yp);
+  engine::SolverOptions tight;
+  tight.rtol = 1e-10;
+  tight.atol = 1e-12;
+  for (int pass = 0; pass < 3 && err.empty(); ++pass) {
+    if (sys.residual_report(t0, y.data(), yp.data(), 1).max_abs < 1e-10) break;
+    err = engine::Simulator(sys, tight).make_consistent(t0, y, yp);
+  }
+  return err;
 }
 
 }  // namespace tcsim::tcsc

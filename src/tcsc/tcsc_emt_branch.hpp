@@ -47,8 +47,9 @@
 // sinusoidal power-flow start does not have; the `to` node takes them (v_to = v_from - v_C/V_pk,
 // option start_periodic_capacitor) or the capacitor starts at the sinusoidal node difference
 // (false). Either way the node derivatives at t0 no longer balance the other devices' currents
-// exactly: the run must start with a consistent-initialisation solve (Simulator::make_consistent).
-// What is left of the start-up transient is measured in tests/tcsc/test_tcsc_emt_network.cpp.
+// exactly: the run must start with a consistent-initialisation solve (make_emt_start_consistent
+// below). What is left of the start-up transient is measured in
+// tests/tcsc/test_tcsc_emt_network.cpp.
 #pragma once
 
 #include <array>
@@ -171,5 +172,13 @@ struct EmtTcscOptions {
 EmtTcscParts add_emt_tcsc(engine::System& sys, const TcscSpec& spec, double v_kv, double s_base_mva,
                           double f_hz, const std::string& dkb_var = {},
                           const EmtTcscOptions& options = {});
+
+// The consistent start a system with EMT TCSC modules needs (TcscEmtBranch, "Start"): the
+// algebraic variables and the derivatives at t0 solved by IDACalcIC until the residual is near
+// round-off (below 1e-10; measured 1e-13), not merely inside IDA's convergence test, which
+// leaves the PLL's derivatives ~1e-4 off. Differential states are not moved. Returns an empty
+// string or the reason it failed.
+std::string make_emt_start_consistent(engine::System& sys, double t0, std::vector<double>& y,
+                                      std::vector<double>& yp);
 
 }  // namespace tcsim::tcsc

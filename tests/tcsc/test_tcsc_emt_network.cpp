@@ -82,8 +82,9 @@ Series run(engine::System& sys, double t_end, double record_dt,
   o.record_dt = record_dt;
   engine::Simulator sim(sys, o);
   Series s;
-  const std::string err = sim.make_consistent(0.0, y, yp);
+  const std::string err = tcsc::make_emt_start_consistent(sys, 0.0, y, yp);
   EXPECT_TRUE(err.empty()) << err;
+  EXPECT_LT(sys.residual_report(0.0, y.data(), yp.data(), 1).max_abs, 1e-10);
   std::vector<int> idx;
   for (const auto& n : names) idx.push_back(signal_index(sys, n));
   s.x.resize(names.size());
