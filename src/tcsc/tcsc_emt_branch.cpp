@@ -266,11 +266,12 @@ std::string make_emt_start_consistent(engine::System& sys, double t0, std::vecto
                                       std::vector<double>& yp) {
   // First at the engine's default tolerances, which moves the node derivatives; the remaining
   // small residuals (the PLL's rows: its error moved with the line currents) pass IDA's
-  // convergence test there, and are solved by fresh solves at tight tolerances.
+  // convergence test there, and are solved by fresh solves at tighter tolerances (1e-10 / 1e-12
+  // fails its line search on the three-area case, at round-off; 1e-8 / 1e-10 ends at 7e-12).
   std::string err = engine::Simulator(sys, engine::SolverOptions{}).make_consistent(t0, y, yp);
   engine::SolverOptions tight;
-  tight.rtol = 1e-10;
-  tight.atol = 1e-12;
+  tight.rtol = 1e-8;
+  tight.atol = 1e-10;
   for (int pass = 0; pass < 3 && err.empty(); ++pass) {
     if (sys.residual_report(t0, y.data(), yp.data(), 1).max_abs < 1e-10) break;
     err = engine::Simulator(sys, tight).make_consistent(t0, y, yp);
