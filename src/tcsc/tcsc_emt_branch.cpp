@@ -264,19 +264,23 @@ EmtTcscParts add_emt_tcsc(engine::System& sys, const TcscSpec& spec, double v_kv
 
 std::string make_emt_start_consistent(engine::System& sys, double t0, std::vector<double>& y,
                                       std::vector<double>& yp) {
-  // First at the engine's default tolerances, which moves the node derivatives; the remaining
-  // small residuals (the PLL's rows: its error moved with the line currents) pass IDA's
-  // convergence test there, and are solved by fresh solves at tighter tolerances (1e-10 / 1e-12
-  // fails its line search on the three-area case, at round-off; 1e-8 / 1e-10 ends at 7e-12).
+  // At the engine's default tolerances, then tighter (1e-10 / 1e-12 fails IDACalcIC's line
+  // search on the three-area case, at round-off; 1e-8 / 1e-10 ends the network rows near 1e-12).
   std::string err = engine::Simulator(sys, engine::SolverOptions{}).make_consistent(t0, y, yp);
   engine::SolverOptions tight;
   tight.rtol = 1e-8;
   tight.atol = 1e-10;
-  for (int pass = 0; pass < 3 && err.empty(); ++pass) {
-    if (sys.residual_report(t0, y.data(), yp.data(), 1).max_abs < 1e-10) break;
-    err = engine::Simulator(sys, tight).make_consistent(t0, y, yp);
-  }
-  return err;
+  if (err.empty()) err = engine::Simulator(sys, tight).make_consistent(t0, y, yp);
+  if (!err.empty()) return err;
+  // The solve moved the line currents a little (1e-12 relative), and the PLL's integrator row
+  // x' = Ki e amplifies that by Ki = (2 pi 20 Hz)^2: IDA leaves it ~1e-8 off, inside its own
+  // convergence test. The PLLs are locked again at the solved currents, and the boost controls
+  // (whose DFT rows read the PLL's phase) restarted on them, as at t0: exactly consistent.
+  for (const auto& c : sys.components())
+    if (dynamic_cast<SrfPll*>(c.get())) c->initialise(t0, y.data(), yp.data());
+  for (const auto& c : sys.components())
+    if (dynamic_cast<TcscEmtBoost*>(c.get())) c->initialise(t0, y.data(), yp.data());
+  return {};
 }
 
 }  // namespace tcsim::tcsc
