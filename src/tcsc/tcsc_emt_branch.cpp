@@ -1,10 +1,11 @@
 #include "tcsc/tcsc_emt_branch.hpp"
 
+#include <Eigen/Sparse>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
 #include "engine/instant.hpp"
-#include "engine/simulator.hpp"
 #include "model/terminal.hpp"
 #include "tcsc/boost_control.hpp"
 #include "tcsc/tcsc_emt_boost.hpp"
@@ -264,23 +265,39 @@ EmtTcscParts add_emt_tcsc(engine::System& sys, const TcscSpec& spec, double v_kv
 
 std::string make_emt_start_consistent(engine::System& sys, double t0, std::vector<double>& y,
                                       std::vector<double>& yp) {
-  // At the engine's default tolerances, then tighter (1e-10 / 1e-12 fails IDACalcIC's line
-  // search on the three-area case, at round-off; 1e-8 / 1e-10 ends the network rows near 1e-12).
-  std::string err = engine::Simulator(sys, engine::SolverOptions{}).make_consistent(t0, y, yp);
-  engine::SolverOptions tight;
-  tight.rtol = 1e-8;
-  tight.atol = 1e-10;
-  if (err.empty()) err = engine::Simulator(sys, tight).make_consistent(t0, y, yp);
-  if (!err.empty()) return err;
-  // The solve moved the line currents a little (1e-12 relative), and the PLL's integrator row
-  // x' = Ki e amplifies that by Ki = (2 pi 20 Hz)^2: IDA leaves it ~1e-8 off, inside its own
-  // convergence test. The PLLs are locked again at the solved currents, and the boost controls
-  // (whose DFT rows read the PLL's phase) restarted on them, as at t0: exactly consistent.
-  for (const auto& c : sys.components())
-    if (dynamic_cast<SrfPll*>(c.get())) c->initialise(t0, y.data(), yp.data());
-  for (const auto& c : sys.components())
-    if (dynamic_cast<TcscEmtBoost*>(c.get())) c->initialise(t0, y.data(), yp.data());
-  return {};
+  // Newton on z = (y' of the differential variables, y of the algebraic ones) with the system's
+  // exact Jacobian: the column of a differential variable is dF/dy', of an algebraic one dF/dy.
+  // Not IDACalcIC: it weighs a correction of y' by its pseudo-step h (1e-6 s here) and returns
+  // at once when that is small, leaving node and PLL derivatives 1e-3 ... 1e-4 off.
+  const int n = sys.size(), nnz = sys.nnz();
+  const std::vector<double> id = sys.id_vector();
+  std::vector<double> jy(nnz), jyp(nnz), f(n);
+  using Sparse = Eigen::SparseMatrix<double>;
+  for (int it = 0; it < 20; ++it) {
+    std::fill(f.begin(), f.end(), 0.0);
+    sys.residual(t0, y.data(), yp.data(), f.data());
+    double worst = 0;
+    for (double v : f) worst = std::max(worst, std::fabs(v));
+    if (worst < 1e-12) return {};
+    std::fill(jy.begin(), jy.end(), 0.0);
+    std::fill(jyp.begin(), jyp.end(), 0.0);
+    sys.jacobian(t0, y.data(), yp.data(), 1.0, 0.0, jy.data());
+    sys.jacobian(t0, y.data(), yp.data(), 0.0, 1.0, jyp.data());
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(nnz);
+    for (int c = 0; c < n; ++c)
+      for (int k = sys.col_ptr()[c]; k < sys.col_ptr()[c + 1]; ++k)
+        entries.emplace_back(sys.row_idx()[k], c, id[c] > 0.5 ? jyp[k] : jy[k]);
+    Sparse m(n, n);
+    m.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SparseLU<Sparse> lu;
+    lu.compute(m);
+    if (lu.info() != Eigen::Success)
+      return "the start's Jacobian in (y' differential, y algebraic) is singular";
+    const Eigen::VectorXd dz = lu.solve(-Eigen::Map<const Eigen::VectorXd>(f.data(), n));
+    for (int c = 0; c < n; ++c) (id[c] > 0.5 ? yp[c] : y[c]) += dz[c];
+  }
+  return "the start's Newton iteration did not converge in 20 steps";
 }
 
 }  // namespace tcsim::tcsc

@@ -174,11 +174,9 @@ EmtTcscParts add_emt_tcsc(engine::System& sys, const TcscSpec& spec, double v_kv
                           const EmtTcscOptions& options = {});
 
 // The consistent start a system with EMT TCSC modules needs (TcscEmtBranch, "Start"): the
-// algebraic variables and the derivatives at t0 solved by IDACalcIC to near round-off (not
-// merely inside IDA's convergence test), then each PLL locked again at the solved line currents
-// and each boost control restarted on it. Differential states of the network are not moved
-// (a PLL's phase by the 1e-12 rad of its error). Returns an empty string or the reason a solve
-// failed.
+// algebraic variables and the derivatives of the differential ones at t0 solved by Newton's
+// method to |F| < 1e-12 (IDACalcIC leaves small derivative corrections undone). Differential
+// states are not moved. Returns an empty string or the reason it failed.
 std::string make_emt_start_consistent(engine::System& sys, double t0, std::vector<double>& y,
                                       std::vector<double>& yp);
 
