@@ -21,6 +21,11 @@
 // field: what): transformer and TCSC switching, energising a line out of service at t = 0,
 // fault reactance, line faults on series-compensated lines. TCSC modules, like machines
 // (generators = external), are the caller's.
+//
+// TCSC modules are not built here (grid does not include the tcsc layer): the caller adds each
+// with tcsc::add_emt_tcsc between its two nodes (tcsc/tcsc_emt_branch.hpp), at the power flow's
+// kB_ref X_C. Their nodes are capacitive (the module's capacitor joins them); a TCSC between two
+// nodes with no capacitance to ground is an error.
 #pragma once
 
 #include <string>

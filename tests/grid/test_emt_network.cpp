@@ -256,6 +256,41 @@ TEST(EmtNetwork, ListsWhatItDoesNotHaveYetWithFileAndLine) {
   }
 }
 
+TEST(EmtNetwork, LeavesTheTcscsToTheCallerWithCapacitiveNodes) {
+  // The three-area case's modules (7-7a, 7-7b): the network is built without them (the caller
+  // adds tcsc::add_emt_tcsc) and both of each module's nodes have differential voltages; a
+  // module between two nodes with no capacitance to ground is an error naming it.
+  auto spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/three_area/network.yaml");
+  Built b;
+  b.net = build_network(spec);
+  b.eq = emt_equivalent_network(spec, b.net);
+  b.pf = solve_power_flow(b.eq);
+  b.info = add_emt_network(spec, b.net, b.pf, b.sys);
+  for (const char* id : {"7", "7a", "7b"}) EXPECT_TRUE(b.info.bus_capacitive[b.net.bus(id)]) << id;
+  for (const auto& comp : b.sys.components()) EXPECT_NE(comp->kind(), "tcsc");
+
+  using namespace grid::test;
+  io::CaseSpec s;
+  s.buses = {bus("1"), bus("2"), bus("3")};
+  s.lines = {line("L12", "1", "2", 0.01, 0.1), line("L34", "3", "1", 0.01, 0.1)};
+  s.generators = {generator("G1", "1", 0, 1.0, true)};
+  tcsc::TcscSpec t;
+  t.id = "T", t.from = "2", t.to = "3", t.c_uf = 87.76, t.l_mh = 12.8, t.kb_ref = 1.75;
+  s.tcscs = {t};
+  Built c;
+  c.net = build_network(s);
+  give_sources(c.net);
+  c.pf = solve_power_flow(emt_equivalent_network(s, c.net));
+  try {
+    add_emt_network(s, c.net, c.pf, c.sys);
+    ADD_FAILURE() << "no error";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("TCSC 'T': neither bus '2' nor bus '3' has a capacitance"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(EmtNetwork, KundurBusFaultClearsPhaseByPhaseAndTheVoltageReturns) {
   // The case's bolted three-phase fault at bus 8 (t = 1 s, 5 cycles), generators as ideal
   // sources: each phase opens at its own current zero within half a cycle of the clearing
