@@ -28,6 +28,7 @@
 #include "io/input_error.hpp"
 #include "machines/classical_machine_emt.hpp"
 #include "machines/sync_machine.hpp"
+#include "tcsc/tcsc_emt_branch.hpp"
 #include "tcsc/tcsc_phasor.hpp"
 
 namespace tcsim::app {
@@ -377,11 +378,18 @@ Model build_model(const io::CaseSpec& spec) {
               sys.find_component("meas." + m.net.buses[b].id));
           vm && !info.bus_capacitive[b])
         vm->set_abstol_scale(0.1 / params.stray_g_pu);
-    // >>> TCSC EMT: the thyristor-level modules (tcsc::add_emt_tcsc, branch emttcsc) are added
-    // >>> here, three phases per module on the nodes of its from and to buses, driven by act.dkb.
-    for (const auto& tc : spec.tcscs)
-      bad(tc.where, "", fmt::format("TCSC '{}': the thyristor-level TCSC is not bound to the EMT network yet; "
-                                    "run the case in phasor", tc.id));
+    // The thyristor-level TCSCs (tcsc/tcsc_emt_branch.hpp), three phases per module between the
+    // nodes of its buses, driven by the same tcsc.<id>.dkb actuator as the phasor twin.
+    for (const auto& tc : spec.tcscs) {
+      const auto it = act.dkb.find(tc.id);
+      try {
+        tcsc::add_emt_tcsc(sys, tc, m.net.buses[m.net.bus(tc.from)].v_base_kv, m.net.s_base_mva, m.net.f_hz,
+                           it == act.dkb.end() ? std::string() : it->second);
+      } catch (const std::invalid_argument& e) {
+        bad(tc.where, "", e.what());
+      }
+      reg.tcscs.insert(tc.id);
+    }
     add_emt_meters(spec, m.net, sys);
     add_controllers(spec, sys);
     // The network's disturbances (faults, breakers, load switching) are devices of the EMT
@@ -390,6 +398,11 @@ Model build_model(const io::CaseSpec& spec) {
       if (d.type == "vref_step" || d.type == "pref_step") add_disturbance(d, spec, m.net, m.pf.v, points, sys, reg, gens);
     finalise_with_locations(spec, sys);
     sys.initialise(m.y0, m.yp0, /*t0=*/0.0);
+    // A module's periodic start carries harmonics the sinusoidal network start lacks: solve the
+    // algebraic variables and derivatives once more (tcsc::make_emt_start_consistent).
+    if (!spec.tcscs.empty())
+      if (const std::string err = tcsc::make_emt_start_consistent(sys, 0.0, m.y0, m.yp0); !err.empty())
+        throw engine::InitialisationError("the EMT start with the TCSC modules: " + err);
     return m;
   }
   add_phasor_network(spec, m, act, points, reg);

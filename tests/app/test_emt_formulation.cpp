@@ -4,9 +4,8 @@
 //     the same rotor angles and tie flow, a bolted fault the same first swing;
 //   - the sudden terminal short circuit of cases/examples/machine_short_circuit.yaml, run by the
 //     CLI, against the closed form of X''d, X'd, Xd, T''d, T'd, Ta;
-//   - every three-area and 12-bus case builds in EMT up to its TCSCs (refused at the marked
-//     place until the thyristor-level module is bound) and, with each TCSC replaced by a short
-//     line, starts in its periodic steady state;
+//   - every three-area and 12-bus case runs in EMT with its thyristor-level TCSCs and, with each
+//     TCSC replaced by a short line, starts in its periodic steady state;
 //   - the network's disturbances in EMT: a line fault on one circuit of a double line with a trip
 //     and reclose, a load rejection opening at current zeros, a load step; the EMT line meter
 //     line.<id>.p; what stays refused names file, line and field.
@@ -271,21 +270,35 @@ TEST(EmtMachineShortCircuit, CaseCurrentsFollowTheAnalyticEnvelopeAndOffset) {
   EXPECT_LT(fit.worst_dc, 0.03);
 }
 
-// Every three-area and 12-bus case builds in EMT up to its TCSC modules, refused at the marked
-// place with the tcscs entry's location.
+// Every three-area and 12-bus case builds in EMT with its thyristor-level TCSC modules
+// (tcsc::add_emt_tcsc) and its controllers, and runs 3 cycles from the power flow: the speeds
+// flat to 1e-6 and each module's measured kB within 0.5 % of the case's kB_ref. The terminal
+// voltages are not held to the short-line bound below: the modules' periodic start puts the
+// valve-current harmonics into the network at once, and the machine terminals (stray nodes) show
+// them as a ripple of the space-vector magnitude, measured up to 0.037 pu in the first 3 cycles
+// on three-area A, decaying (0.005 pu on G1 at 0.35-0.4 s, 0.011 pu on G2).
 class EmtCase : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(EmtCase, BuildsUpToItsTcscs) {
-  const io::CaseSpec spec =
-      io::load_case(std::string("cases/") + GetParam() + ".yaml", {"simulation.formulation=emt"});
+TEST_P(EmtCase, RunsThreeCyclesWithItsThyristorTcscs) {
+  io::CaseSpec spec = io::load_case(std::string("cases/") + GetParam() + ".yaml", kEmt);
   ASSERT_FALSE(spec.tcscs.empty());
-  try {
-    app::build_model(spec);
-    FAIL() << "the TCSC is not bound to the EMT network yet";
-  } catch (const io::InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("tcscs[" + spec.tcscs.front().id + "]"), std::string::npos) << what;
-    EXPECT_NE(what.find("thyristor-level TCSC is not bound"), std::string::npos) << what;
+  spec.simulation.t_end = 3.0 / 60;
+  spec.record.dt = 1.0 / 600;
+  spec.record.signals = {"gen.*.omega_pu", "tcsc.*.kb"};
+  const EmtRunResult r = run(spec);
+  ASSERT_TRUE(r.result.ok) << r.result.message;
+  EXPECT_GT(r.result.stats.root_events, 0);  // the valves switch
+  for (std::size_t j = 0; j < r.ts.names.size(); ++j) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& row : r.ts.rows) lo = std::min(lo, row[j]), hi = std::max(hi, row[j]);
+    if (r.ts.names[j].find("omega") != std::string::npos) {
+      EXPECT_LT(hi - lo, 1e-6) << r.ts.names[j];
+    } else {
+      const std::string id = r.ts.names[j].substr(5, r.ts.names[j].size() - 8);
+      const auto tc = std::find_if(spec.tcscs.begin(), spec.tcscs.end(), [&](const auto& t) { return t.id == id; });
+      ASSERT_NE(tc, spec.tcscs.end()) << r.ts.names[j];
+      EXPECT_LT(std::max(std::abs(hi / tc->kb_ref - 1), std::abs(lo / tc->kb_ref - 1)), 5e-3) << r.ts.names[j];
+    }
   }
 }
 
