@@ -138,7 +138,8 @@ TEST(Batch, FailedRunsAreRowsAndNeverStopTheOthers) {
   }
   auto emt = row_of(t, "A", "none", "emt");
   EXPECT_EQ(emt["status"], "bad_input");
-  EXPECT_NE(emt["message"].find("the EMT formulation is not available yet"), std::string::npos)
+  // In EMT the case's TCSC modules are refused until the thyristor-level module is bound.
+  EXPECT_NE(emt["message"].find("thyristor-level TCSC is not bound to the EMT network yet"), std::string::npos)
       << emt["message"];
   // The phasor run integrated and was judged; a judged pattern that matches nothing is said.
   auto ok = row_of(t, "A", "none", "phasor");

@@ -139,20 +139,24 @@ TEST(Cli, SameCaseSameBits) {
   EXPECT_EQ(slurp(a + "/case.resolved.yaml"), slurp(b + "/case.resolved.yaml"));
 }
 
-TEST(Cli, EmtIsRefusedClearly) {
-  auto r = run_cli("run cases/kundur_two_area/fault.yaml --set simulation.formulation=emt --out " +
+TEST(Cli, EmtRefusesWhatItDoesNotHaveClearly) {
+  // Fault reactance has no EMT counterpart (resistive faults only): one line naming the field.
+  auto r = run_cli("run cases/kundur_two_area/fault.yaml --set simulation.formulation=emt "
+                   "--set disturbances.F8.x_pu=0.01 --out " +
                    fresh_dir("emt"));
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("simulation.formulation"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("disturbances[F8].x_pu: fault reactance is not available in EMT"), std::string::npos)
+      << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
 }
 
 TEST(Cli, EmtRefusesAPhasorOnlyModelNamingItsBlock) {
-  // The 12-bus system's classical machines have no EMT implementation: the message names the
-  // generator's block and says which field asked for EMT, before the network is even looked at.
-  auto r = run_cli("run cases/ieee12/B.yaml --set simulation.formulation=emt --out " + fresh_dir("emt_classical"));
+  // The PSS/E machines (RMS models by definition) have no EMT implementation: the message names
+  // the generator's block and says which field asked for EMT, before the network is looked at.
+  auto r = run_cli("run cases/psse/kundur_fault.yaml -q --set simulation.formulation=emt --out " +
+                   fresh_dir("emt_genrou"));
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find(".machine_classical: this model has no EMT implementation"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(".machine_genrou: this model has no EMT implementation"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("simulation.formulation is 'emt'"), std::string::npos) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
 }
