@@ -127,6 +127,23 @@ CaseRun simulate_plant(const io::CaseSpec& spec, const std::string& case_path) {
 
 }  // namespace
 
+engine::SolverOptions solver_options(const io::CaseSpec& spec) {
+  const auto& sim = spec.simulation;
+  engine::SolverOptions opt;
+  opt.rtol = sim.rtol;
+  opt.atol = sim.atol;
+  opt.max_step = sim.max_step;
+  opt.max_num_steps = sim.max_num_steps;
+  opt.max_order = static_cast<int>(sim.max_order);
+  opt.record_dt = spec.record.dt;
+  // Restarts without IDACalcIC are for the phasor formulation only: in EMT the first exciter
+  // limit event after a fault (ST1A on Kundur, 0.05 s after onset) restarts from a point whose
+  // residual is within 9 tolerances, yet IDA's error test then fails down to h = 1e-12; with the
+  // solve it runs. Not understood yet (docs/design.md, "Cheap restarts").
+  opt.cheap_restarts = sim.formulation != "emt";
+  return opt;
+}
+
 int build_checked_model(const io::CaseSpec& spec, const std::string& case_path, Model& model,
                         std::vector<std::string>& errors) {
   try {
@@ -195,13 +212,7 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
   }
 
   const auto& sim_spec = spec.simulation;
-  engine::SolverOptions opt;
-  opt.rtol = sim_spec.rtol;
-  opt.atol = sim_spec.atol;
-  opt.max_step = sim_spec.max_step;
-  opt.max_num_steps = sim_spec.max_num_steps;
-  opt.max_order = static_cast<int>(sim_spec.max_order);
-  opt.record_dt = spec.record.dt;
+  const engine::SolverOptions opt = solver_options(spec);
   engine::Simulator sim(sys, opt);
   engine::Observer obs = rec->observer();
   if (progress) obs.progress = progress;

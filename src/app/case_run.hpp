@@ -37,6 +37,9 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
                       const std::function<void(double)>& progress = {},
                       const std::string& stream_csv = {});
 
+// The solver options of a case (simulation block, record.dt), as simulate_case uses them.
+engine::SolverOptions solver_options(const io::CaseSpec& spec);
+
 // Builds and initialises the model and checks that the initial point is consistent; on failure
 // adds why to `errors` and returns the exit code.
 int build_checked_model(const io::CaseSpec& spec, const std::string& case_path, Model& model,

@@ -111,13 +111,14 @@ TEST(BatchSpec, StrictWithFileLineField) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-// Bad overrides and formulations that do not exist yet are rows of their own; the other runs go on.
+// Bad overrides and what a formulation does not have (EMT: fault reactance) are rows of their
+// own; the other runs go on.
 TEST(Batch, FailedRunsAreRowsAndNeverStopTheOthers) {
   const std::string d = fresh_dir("batch_failures");
   const std::string spec =
       write_spec(d, "cases: [" + std::string(TCSIM_SOURCE_DIR) +
                         "/cases/three_area/A.yaml]\n"
-                        "set: [simulation.t_end=1.5]\n"
+                        "set: [simulation.t_end=1.5, disturbances.F7.x_pu=0.001]\n"
                         "variants:\n"
                         "  - {name: typo, set: [controllers.pod.type=lead_lagg]}\n"
                         "  - {name: none}\n"
@@ -138,8 +139,8 @@ TEST(Batch, FailedRunsAreRowsAndNeverStopTheOthers) {
   }
   auto emt = row_of(t, "A", "none", "emt");
   EXPECT_EQ(emt["status"], "bad_input");
-  // In EMT the case's TCSC modules are refused until the thyristor-level module is bound.
-  EXPECT_NE(emt["message"].find("thyristor-level TCSC is not bound to the EMT network yet"), std::string::npos)
+  // A fault with reactance has no EMT counterpart (resistive faults only): bad input in EMT.
+  EXPECT_NE(emt["message"].find("disturbances[F7].x_pu: fault reactance is not available in EMT"), std::string::npos)
       << emt["message"];
   // The phasor run integrated and was judged; a judged pattern that matches nothing is said.
   auto ok = row_of(t, "A", "none", "phasor");

@@ -68,10 +68,7 @@ EmtRunResult run(const io::CaseSpec& spec) {
   EmtRunResult r;
   r.model = app::build_model(spec);
   app::Recorder rec(*r.model.system, spec.record.signals);
-  engine::Simulator sim(*r.model.system, {.rtol = spec.simulation.rtol,
-                                          .atol = spec.simulation.atol,
-                                          .record_dt = spec.record.dt,
-                                          .max_num_steps = spec.simulation.max_num_steps});
+  engine::Simulator sim(*r.model.system, app::solver_options(spec));
   const auto t0 = std::chrono::steady_clock::now();
   r.result = sim.run(0.0, spec.simulation.t_end, r.model.y0, r.model.yp0, rec.observer());
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

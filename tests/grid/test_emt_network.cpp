@@ -127,7 +127,8 @@ TEST(EmtNetwork, StartsInItsPeriodicSteadyStateAndHoldsIt) {
   auto names = voltage_signals(b.net, buses);
   names.push_back("line.L24.p_mw");
   names.push_back("xfmr.T2.p_mw");
-  const auto run = test::run_emt(b.sys, 0.5, 1.0 / (60 * 20), names, 1e-7, 1e-9);
+  // atol 1e-11: the stray nodes' voltages carry 0.1 atol / g_stray (emt_bus.cpp), 1e-8 pu here.
+  const auto run = test::run_emt(b.sys, 0.5, 1.0 / (60 * 20), names, 1e-7, 1e-11);
   ASSERT_TRUE(run.result.ok) << run.result.message;
   const double worst = worst_voltage_deviation(b, run, buses);
   std::printf(
@@ -145,9 +146,7 @@ TEST(EmtNetwork, StartsInItsPeriodicSteadyStateAndHoldsIt) {
   const std::size_t np = names.size();
   for (std::size_t s = 0; s < run.t.size(); ++s) {
     EXPECT_NEAR(run.x[np - 2][s], pf_p("L24"), 1e-3) << "t = " << run.t[s];
-    // T2 ends at a stray node (bus 5), whose voltage carries the absolute tolerance 0.1 atol /
-    // g_stray (emt_bus.cpp), 1e-6 pu here: 300 MW through it, a few 1e-3 MW.
-    EXPECT_NEAR(run.x[np - 1][s], pf_p("T2"), 3e-3) << "t = " << run.t[s];
+    EXPECT_NEAR(run.x[np - 1][s], pf_p("T2"), 1e-3) << "t = " << run.t[s];
   }
 }
 

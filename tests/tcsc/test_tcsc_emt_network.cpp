@@ -267,13 +267,12 @@ TEST(TcscEmtNetwork, JacobianIsExactWithTheValvesInEveryMode) {
   // Starting instants over half a cycle put each phase's valve blocked, forward and reverse.
   int seen[3] = {0, 0, 0};
   for (int k = 0; k < 12; ++k) {
-    grid::EmtNetworkParams np;
-    np.t0 = k * kPeriod / 24;
-    EmtRig rig({}, np);
+    const double t0 = k * kPeriod / 24;
+    EmtRig rig({}, {});
     std::vector<double> y(rig.sys.size()), yp(rig.sys.size());
-    rig.sys.initialise(y, yp, np.t0);
+    rig.sys.initialise(y, yp, t0);
     for (int p = 0; p < 3; ++p) ++seen[static_cast<int>(rig.tc.branch->valve(p).mode())];
-    const auto chk = engine::check_jacobian(rig.sys, np.t0, y, yp);
+    const auto chk = engine::check_jacobian(rig.sys, t0, y, yp);
     EXPECT_LT(chk.max_rel_error, 1e-6) << chk.str(rig.sys);
     EXPECT_EQ(chk.missing_entries, 0);
   }
