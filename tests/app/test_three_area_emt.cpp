@@ -1,0 +1,56 @@
+// Three-area case A in the EMT formulation with its two thyristor-level TCSC modules
+// (tcsc::add_emt_tcsc, bound by the model builder): 1.5 s through the case's 3-cycle bolted
+// fault at bus 7, the modules' from node, with the paper's adaptive pole-shift controller (the
+// other two controllers run alike: 1.5 s each in ~17 s wall on the shared machine). Before the fault
+// each module holds its boost reference (kB_ref + dkB); after it the boost returns towards it
+// with the PI's slow loop (docs/tcsc.md: the minimum-firing-angle guard keeps the modules out of
+// the inductive latch-up a fault at their node otherwise causes); the firing order stays within
+// its limits throughout.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/case_run.hpp"
+#include "cli_helpers.hpp"
+#include "io/case_loader.hpp"
+
+using namespace tcsim;
+
+TEST(ThreeAreaEmt, CaseARunsThroughTheFault) {
+  const std::string path = std::string(TCSIM_SOURCE_DIR) + "/cases/three_area/A.yaml";
+  for (const char* ctrl : {"pole_shift"}) {
+    io::CaseSpec spec =
+        io::load_case(path, {"simulation.formulation=emt", "simulation.t_end=1.5",
+                             std::string("controllers.pod.type=") + ctrl, "record.dt=0.001"});
+    spec.record.signals = {"tcsc.*.kb", "tcsc.*.dkb", "tcsc.*.alpha_deg"};
+    const app::CaseRun run = app::simulate_case(spec, path);
+    ASSERT_EQ(run.code, 0) << ctrl << ": " << (run.errors.empty() ? "" : run.errors.front());
+    EXPECT_NEAR(run.result.t_reached, 1.5, 1e-9);
+    const auto& st = run.result.stats;
+    std::printf(
+        "three-area A, EMT, %s: 1.5 s in %.2f s wall, %ld steps (%.0f per cycle), %ld "
+        "root events, %ld restarts\n",
+        ctrl, run.wall_s, st.steps, st.steps / 90.0, st.root_events, st.reinits);
+    const auto& ts = run.series;
+    for (const char* m : {"TCSC_a", "TCSC_b"}) {
+      const std::string kb = std::string("tcsc.") + m + ".kb",
+                        dkb = std::string("tcsc.") + m + ".dkb",
+                        alpha = std::string("tcsc.") + m + ".alpha_deg";
+      const double pre = test::value_at(ts, 0.99, kb), ref = 1.75 + test::value_at(ts, 0.99, dkb);
+      const double end = test::value_at(ts, 1.5, kb);
+      std::printf("  %s: kB %.4f before the fault (reference %.4f), %.4f at 1.5 s\n", m, pre, ref,
+                  end);
+      EXPECT_NEAR(pre, ref, 0.01) << ctrl << " " << m;
+      // Recovering, not latched (a latched module reads kB <= 1, inductive or capacitor only).
+      EXPECT_GT(end, 1.5) << ctrl << " " << m;
+      EXPECT_LT(end, 2.3) << ctrl << " " << m;
+      const int a = ts.column(alpha);
+      for (const auto& row : ts.rows) {
+        EXPECT_GE(row[a], 148.0 - 1e-9) << ctrl << " " << m;
+        EXPECT_LE(row[a], 180.0 + 1e-9) << ctrl << " " << m;
+      }
+    }
+  }
+}
