@@ -10,16 +10,26 @@ namespace tcsim::machines {
 using cplx = std::complex<double>;
 using engine::VarType;
 
+ClassicalMachineBases classical_machine_bases(const std::string& id, const ClassicalMachineParams& p,
+                                              const ClassicalMachineSetup& setup) {
+  const std::string who = "gen." + id + ": ";
+  if (setup.s_system_mva <= 0) throw std::invalid_argument(who + "system MVA base must be > 0");
+  if (p.S_mva <= 0 || p.V_kv <= 0 || p.H_s <= 0 || p.Xd_p_pu <= 0)
+    throw std::invalid_argument(who + "S_mva, V_kv, H_s and Xd_p_pu must be > 0");
+  ClassicalMachineBases b;
+  b.k_v = setup.bus_v_kv > 0 ? p.V_kv / setup.bus_v_kv : 1.0;
+  b.k_i = (p.S_mva / setup.s_system_mva) / b.k_v;
+  b.wb = 2 * M_PI * setup.f_hz;
+  return b;
+}
+
 ClassicalMachine::ClassicalMachine(std::string id, const ClassicalMachineParams& params,
                                    const ClassicalMachineSetup& setup)
     : Block(std::move(id)), p_(params), setup_(setup) {
-  const std::string who = "gen." + this->id() + ": ";
-  if (setup.s_system_mva <= 0) throw std::invalid_argument(who + "system MVA base must be > 0");
-  if (p_.S_mva <= 0 || p_.V_kv <= 0 || p_.H_s <= 0 || p_.Xd_p_pu <= 0)
-    throw std::invalid_argument(who + "S_mva, V_kv, H_s and Xd_p_pu must be > 0");
-  k_v_ = setup.bus_v_kv > 0 ? p_.V_kv / setup.bus_v_kv : 1.0;
-  k_i_ = (p_.S_mva / setup.s_system_mva) / k_v_;
-  wb_ = 2 * M_PI * setup.f_hz;
+  const ClassicalMachineBases b = classical_machine_bases(this->id(), p_, setup);
+  k_v_ = b.k_v;
+  k_i_ = b.k_i;
+  wb_ = b.wb;
   const cplx y = 1.0 / cplx(p_.Ra_pu, p_.Xd_p_pu);
   g_ = y.real();
   b_ = y.imag();

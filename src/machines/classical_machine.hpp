@@ -38,6 +38,15 @@ struct ClassicalMachineSetup {
   std::complex<double> s_terminal{0.0, 0.0};
 };
 
+// The checked data and base ratios both bindings (phasor, ClassicalMachineEmt) start from:
+// voltage ratio machine/bus kV, current ratio (machine MVA / system MVA) / k_v, base angular
+// frequency. Throws std::invalid_argument naming gen.<id> for data that cannot be a machine.
+struct ClassicalMachineBases {
+  double k_v = 1, k_i = 1, wb = 0;
+};
+ClassicalMachineBases classical_machine_bases(const std::string& id, const ClassicalMachineParams& p,
+                                              const ClassicalMachineSetup& setup);
+
 class ClassicalMachine : public engine::Block<ClassicalMachine, 5, 4> {
  public:
   enum Var : int { delta, omega, pm, vr, vi };

@@ -11,13 +11,10 @@ using engine::VarType;
 ClassicalMachineEmt::ClassicalMachineEmt(std::string id, const ClassicalMachineParams& params,
                                          const ClassicalMachineSetup& setup)
     : Block(std::move(id)), p_(params), setup_(setup), term_(2 * M_PI * setup.f_hz) {
-  const std::string who = "gen." + this->id() + ": ";
-  if (setup.s_system_mva <= 0) throw std::invalid_argument(who + "system MVA base must be > 0");
-  if (p_.S_mva <= 0 || p_.V_kv <= 0 || p_.H_s <= 0 || p_.Xd_p_pu <= 0)
-    throw std::invalid_argument(who + "S_mva, V_kv, H_s and Xd_p_pu must be > 0");
-  k_v_ = setup.bus_v_kv > 0 ? p_.V_kv / setup.bus_v_kv : 1.0;
-  k_i_ = (p_.S_mva / setup.s_system_mva) / k_v_;
-  wb_ = 2 * M_PI * setup.f_hz;
+  const ClassicalMachineBases b = classical_machine_bases(this->id(), p_, setup);
+  k_v_ = b.k_v;
+  k_i_ = b.k_i;
+  wb_ = b.wb;
   l_ = p_.Xd_p_pu;  // pu inductance = pu reactance at rated frequency
 }
 
