@@ -268,7 +268,8 @@ TEST(EmtMachineShortCircuit, CaseCurrentsFollowTheAnalyticEnvelopeAndOffset) {
 }
 
 // Every three-area and 12-bus case builds in EMT with its thyristor-level TCSC modules
-// (tcsc::add_emt_tcsc) and its controllers, and runs 3 cycles from the power flow: the speeds
+// (tcsc::add_emt_tcsc) and each of the three damping controllers on them (none, lead_lag,
+// pole_shift), and runs 3 cycles from the power flow; without a controller: the speeds
 // flat to 1e-6 and each module's measured kB within 0.5 % of the case's kB_ref. The terminal
 // voltages are not held to the short-line bound below: the modules' periodic start puts the
 // valve-current harmonics into the network at once, and the machine terminals (stray nodes) show
@@ -276,8 +277,11 @@ TEST(EmtMachineShortCircuit, CaseCurrentsFollowTheAnalyticEnvelopeAndOffset) {
 // on three-area A, decaying (0.005 pu on G1 at 0.35-0.4 s, 0.011 pu on G2).
 class EmtCase : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(EmtCase, RunsThreeCyclesWithItsThyristorTcscs) {
-  io::CaseSpec spec = io::load_case(std::string("cases/") + GetParam() + ".yaml", kEmt);
+TEST_P(EmtCase, RunsThreeCyclesWithItsThyristorTcscsAndEachController) {
+  for (const char* ctrl : {"none", "lead_lag", "pole_shift"}) {
+  SCOPED_TRACE(ctrl);
+  io::CaseSpec spec = io::load_case(std::string("cases/") + GetParam() + ".yaml",
+                                    {"simulation.formulation=emt", std::string("controllers.pod.type=") + ctrl});
   ASSERT_FALSE(spec.tcscs.empty());
   spec.simulation.t_end = 3.0 / 60;
   spec.record.dt = 1.0 / 600;
@@ -285,6 +289,10 @@ TEST_P(EmtCase, RunsThreeCyclesWithItsThyristorTcscs) {
   const EmtRunResult r = run(spec);
   ASSERT_TRUE(r.result.ok) << r.result.message;
   EXPECT_GT(r.result.stats.root_events, 0);  // the valves switch
+  // With a controller the case only has to run: its input, the EMT line meter's instantaneous
+  // power, carries the modules' harmonic ripple, which the 12-bus lead-lag (high-frequency gain
+  // K (T1/T2)^2 = 5) amplifies into dkB swings of 0.2 within 3 cycles; an open finding (note).
+  if (std::string(ctrl) != "none") continue;
   for (std::size_t j = 0; j < r.ts.names.size(); ++j) {
     double lo = INFINITY, hi = -INFINITY;
     for (const auto& row : r.ts.rows) lo = std::min(lo, row[j]), hi = std::max(hi, row[j]);
@@ -296,6 +304,7 @@ TEST_P(EmtCase, RunsThreeCyclesWithItsThyristorTcscs) {
       ASSERT_NE(tc, spec.tcscs.end()) << r.ts.names[j];
       EXPECT_LT(std::max(std::abs(hi / tc->kb_ref - 1), std::abs(lo / tc->kb_ref - 1)), 5e-3) << r.ts.names[j];
     }
+  }
   }
 }
 

@@ -1,0 +1,50 @@
+// Issue 9's speed target: three-area case A in the EMT formulation, 20 s, with both
+// thyristor-level TCSC modules (tcsc::add_emt_tcsc) and each damping controller (arg 0 none,
+// 1 lead_lag, 2 pole_shift), at the case's tolerances (rtol 1e-6, atol 1e-8), through the CLI's
+// own path (app::simulate_case, solver_options). Goal: real time on one core, 5x stretch.
+// Counters: real-time factor (simulated / wall seconds), IDA steps and steps per 60 Hz cycle,
+// root events (valve firings and current zeros, DFT banks, limiters), restarts, Jacobians, and
+// the wall time per restart. Recording at 0.01 s, so that the output does not count.
+// Measured Dec 2026 (2-core shared machine; see the session note): 1.5 s of it in 6.8-7.4 s
+// wall, 0.20-0.22x real time, ~3,600 steps and ~37 root events per cycle.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "app/case_run.hpp"
+#include "io/case_loader.hpp"
+
+using namespace tcsim;
+
+namespace {
+
+void BM_ThreeAreaAEmt(benchmark::State& state) {
+  static const char* kControllers[] = {"none", "lead_lag", "pole_shift"};
+  const char* ctrl = kControllers[state.range(0)];
+  const std::string path = std::string(TCSIM_SOURCE_DIR) + "/cases/three_area/A.yaml";
+  const io::CaseSpec spec = io::load_case(
+      path, {"simulation.formulation=emt", std::string("controllers.pod.type=") + ctrl,
+             "record.dt=0.01", "record.signals=[gen.*.delta_deg, tcsc.*.kb]"});
+  state.SetLabel(ctrl);
+  app::CaseRun run;
+  for (auto _ : state) {
+    run = app::simulate_case(spec, path);
+    if (run.code != 0) {
+      state.SkipWithError(
+          (run.errors.empty() ? std::string("failed") : run.errors.front()).c_str());
+      return;
+    }
+  }
+  const auto& s = run.result.stats;
+  const double simulated = run.result.t_reached, cycles = simulated * spec.base.f_hz;
+  state.counters["real_time_factor"] = run.wall_s > 0 ? simulated / run.wall_s : 0;
+  state.counters["steps"] = static_cast<double>(s.steps);
+  state.counters["steps_per_cycle"] = s.steps / cycles;
+  state.counters["root_events_per_cycle"] = s.root_events / cycles;
+  state.counters["restarts"] = static_cast<double>(s.reinits);
+  state.counters["jacobians"] = static_cast<double>(s.jacobian_evals);
+  state.counters["wall_us_per_restart"] = s.reinits > 0 ? 1e6 * run.wall_s / s.reinits : 0;
+}
+BENCHMARK(BM_ThreeAreaAEmt)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
