@@ -5,8 +5,9 @@
 // Counters: real-time factor (simulated / wall seconds), IDA steps and steps per 60 Hz cycle,
 // root events (valve firings and current zeros, DFT banks, limiters), restarts, Jacobians, and
 // the wall time per restart. Recording at 0.01 s, so that the output does not count.
-// Measured Dec 2026 (2-core shared machine; see the session note): 1.5 s of it in 6.8-7.4 s
-// wall, 0.20-0.22x real time, ~3,600 steps and ~37 root events per cycle.
+// Measured Dec 2026 on the 2-core machine: arg 2 (pole_shift), 20 s in 83.0 s wall, idle
+// machine (load 0.2): 0.24x real time, 3.81 M steps (3,178 per cycle), 32 root events per cycle,
+// 27,043 restarts, 363 k Jacobians. The goal is not met (session note: why, what next).
 #include <benchmark/benchmark.h>
 
 #include <string>
