@@ -207,18 +207,32 @@ std::vector<std::string> input_terms(const control::ControllerSpec& c) {
   }
 }
 
-// A controller measuring a branch flow (an input term "line.<id>.p" or "xfmr.<id>.p") gets a meter.
-void add_meters(const io::CaseSpec& spec, engine::System& sys, const Registry& reg) {
-  std::set<std::string> metered;
+// The branch flows the controllers measure: each input term "<kind>.<branch id>.p" (kind line or
+// xfmr) of a controller that is not `none`, with the controller that reads it.
+struct BranchFlowInput {
+  const control::ControllerSpec* controller;
+  std::string term, kind, id;
+};
+std::vector<BranchFlowInput> branch_flow_inputs(const io::CaseSpec& spec) {
+  std::vector<BranchFlowInput> flows;
   for (const auto& c : spec.controllers) {
     if (c.type == "none" || c.input.empty()) continue;
     for (const std::string& in : input_terms(c)) {
       const auto dot1 = in.find('.'), dot2 = in.rfind('.');
       if (dot1 == std::string::npos || dot2 == dot1 || in.substr(dot2) != ".p") continue;
-      const auto it = reg.branches.find(in.substr(dot1 + 1, dot2 - dot1 - 1));
-      if (it == reg.branches.end() || it->second->kind() != in.substr(0, dot1)) continue;
-      if (metered.insert(it->first).second) sys.emplace<grid::BranchPowerMeter>(*it->second);
+      flows.push_back({&c, in, in.substr(0, dot1), in.substr(dot1 + 1, dot2 - dot1 - 1)});
     }
+  }
+  return flows;
+}
+
+// A controller measuring a branch flow (an input term "line.<id>.p" or "xfmr.<id>.p") gets a meter.
+void add_meters(const io::CaseSpec& spec, engine::System& sys, const Registry& reg) {
+  std::set<std::string> metered;
+  for (const auto& f : branch_flow_inputs(spec)) {
+    const auto it = reg.branches.find(f.id);
+    if (it == reg.branches.end() || it->second->kind() != f.kind) continue;
+    if (metered.insert(it->first).second) sys.emplace<grid::BranchPowerMeter>(*it->second);
   }
 }
 
@@ -226,29 +240,24 @@ void add_meters(const io::CaseSpec& spec, engine::System& sys, const Registry& r
 // instantaneous three-phase power at the from end); transformer flows have no EMT meter yet.
 void add_emt_meters(const io::CaseSpec& spec, const grid::Network& net, engine::System& sys) {
   std::set<std::string> metered;
-  for (const auto& c : spec.controllers) {
-    if (c.type == "none" || c.input.empty()) continue;
-    for (const std::string& in : input_terms(c)) {
-      const auto dot1 = in.find('.'), dot2 = in.rfind('.');
-      if (dot1 == std::string::npos || dot2 == dot1 || in.substr(dot2) != ".p") continue;
-      const std::string kind = in.substr(0, dot1), id = in.substr(dot1 + 1, dot2 - dot1 - 1);
-      if (!net.branch_index.count(id)) continue;  // finalise names the unresolved input
-      const grid::Branch& br = net.branches[net.branch(id)];
-      if (kind == "xfmr" && br.kind == grid::Branch::Kind::Transformer)
-        bad(c.where, "input", fmt::format("'{}': a transformer flow has no EMT meter yet (line flows have)", in));
-      if (kind != "line" || br.kind != grid::Branch::Kind::Line || !metered.insert(id).second) continue;
-      // The parts of the line that leave its from bus: the line itself, or with a line_fault the
-      // near section of the faulted circuit and the healthy circuits (grid/emt_network.hpp).
-      std::vector<std::array<std::string, 3>> parts;
-      for (const std::string& part : {id, id + "@near"}) {
-        if (!sys.find_component("line." + part)) continue;
-        std::array<std::string, 3> i;
-        for (int p = 0; p < 3; ++p) i[p] = fmt::format("line.{}.i{}", part, grid::kPhaseNames[p]);
-        parts.push_back(i);
-      }
-      if (parts.empty()) continue;
-      sys.emplace<grid::EmtBranchPowerMeter>(id, net.buses[br.from].id, parts);
+  for (const auto& f : branch_flow_inputs(spec)) {
+    const std::string& id = f.id;
+    if (!net.branch_index.count(id)) continue;  // finalise names the unresolved input
+    const grid::Branch& br = net.branches[net.branch(id)];
+    if (f.kind == "xfmr" && br.kind == grid::Branch::Kind::Transformer)
+      bad(f.controller->where, "input", fmt::format("'{}': a transformer flow has no EMT meter yet (line flows have)", f.term));
+    if (f.kind != "line" || br.kind != grid::Branch::Kind::Line || !metered.insert(id).second) continue;
+    // The parts of the line that leave its from bus: the line itself, or with a line_fault the
+    // near section of the faulted circuit and the healthy circuits (grid/emt_network.hpp).
+    std::vector<std::array<std::string, 3>> parts;
+    for (const std::string& part : {id, id + "@near"}) {
+      if (!sys.find_component("line." + part)) continue;
+      std::array<std::string, 3> i;
+      for (int p = 0; p < 3; ++p) i[p] = fmt::format("line.{}.i{}", part, grid::kPhaseNames[p]);
+      parts.push_back(i);
     }
+    if (parts.empty()) continue;
+    sys.emplace<grid::EmtBranchPowerMeter>(id, net.buses[br.from].id, parts);
   }
 }
 

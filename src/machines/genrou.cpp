@@ -102,15 +102,11 @@ void Genrou::initialise(double /*t0*/, double* y, double* yp) {
 }
 
 void Genrou::signal_names(std::vector<std::string>& names) const {
-  PsseMachineInterface::common_signal_names(name(), names);
-  for (const char* q : {".efd_pu", ".ifd_pu"}) names.push_back(name() + q);
+  field_machine_signal_names(name(), names);
 }
 
 void Genrou::signals(double, const double* y, const double*, double* out) const {
-  io_.common_signals(y[var_[delta]], y[var_[omega]], {y[var_[vr]], y[var_[vi]]},
-                     {y[var_[ir]], y[var_[ii]]}, out);
-  out[6] = y[var_[efd]];
-  out[7] = y[var_[xadifd]];
+  field_machine_signals<Genrou>(io_, var_, y, out);
 }
 
 }  // namespace tcsim::machines

@@ -139,6 +139,20 @@ void connect_psse_ports(const engine::Layout& l, const std::string& name, const 
   eq[M::bus_im] = var[M::vi];
 }
 
+// The signals of the machines with a field (GENROU, GENSAL): the common ones, then efd_pu and
+// ifd_pu (XadIfd); `var` maps M's Var enum to system indices.
+inline void field_machine_signal_names(const std::string& name, std::vector<std::string>& names) {
+  PsseMachineInterface::common_signal_names(name, names);
+  for (const char* q : {".efd_pu", ".ifd_pu"}) names.push_back(name + q);
+}
+template <class M, class VarIndex>
+void field_machine_signals(const PsseMachineInterface& io, const VarIndex& var, const double* y, double* out) {
+  io.common_signals(y[var[M::delta]], y[var[M::omega]], {y[var[M::vr]], y[var[M::vi]]},
+                    {y[var[M::ir]], y[var[M::ii]]}, out);
+  out[6] = y[var[M::efd]];
+  out[7] = y[var[M::xadifd]];
+}
+
 // What the subtransient machines (GENROU, GENSAL) share after their rotor equations: E'' from
 // the rotor frame into the network frame, the air-gap torque Re(E'' I*), the stator (with the
 // speed factor when speed_emf), PELEC, the swing equation and the bus injection.
