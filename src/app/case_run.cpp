@@ -136,11 +136,6 @@ engine::SolverOptions solver_options(const io::CaseSpec& spec) {
   opt.max_num_steps = sim.max_num_steps;
   opt.max_order = static_cast<int>(sim.max_order);
   opt.record_dt = spec.record.dt;
-  // Restarts without IDACalcIC are for the phasor formulation only: in EMT the first exciter
-  // limit event after a fault (ST1A on Kundur, 0.05 s after onset) restarts from a point whose
-  // residual is within 9 tolerances, yet IDA's error test then fails down to h = 1e-12; with the
-  // solve it runs. Not understood yet (docs/design.md, "Cheap restarts").
-  opt.cheap_restarts = sim.formulation != "emt";
   return opt;
 }
 
@@ -258,7 +253,8 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       "  \"nonlinear_iters\": {},\n"
       "  \"error_test_fails\": {},\n"
       "  \"nonlinear_conv_fails\": {},\n"
-      "  \"events\": {{\"timed\": {}, \"root\": {}, \"reinits\": {}}},\n"
+      "  \"events\": {{\"timed\": {}, \"root\": {}, \"reinits\": {}, \"consistency_solves\": {}, "
+      "\"cheap_restarts\": {}, \"consistency_fallbacks\": {}}},\n"
       "  \"signals\": {},\n"
       "  \"rows\": {},\n"
       "  \"message\": {}\n"
@@ -266,7 +262,8 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       r.ok ? "ok" : "failed", json_string(spec.name), spec.simulation.formulation,
       spec.simulation.t_end, simulated, wall_s, wall_s > 0 ? simulated / wall_s : 0.0, s.steps,
       s.residual_evals, s.jacobian_evals, s.nonlinear_iters, s.error_test_fails,
-      s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits, run.series.names.size(),
+      s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits, s.consistency_solves,
+      s.cheap_restarts, s.consistency_fallbacks, run.series.names.size(),
       run.rows, json_string(r.message));
 }
 

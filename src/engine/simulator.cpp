@@ -279,6 +279,19 @@ struct Simulator::Impl {
   // variable's tolerance; no_worse = no row got further from zero than that (an event may bring a
   // row back to zero, e.g. a reactor current blocked at its zero, whose interpolated derivative
   // had left the conducting equation 2e-5 off).
+  //
+  // "No worse" is relative to the interpolated point at the root, which is not a solution IDA
+  // accepted. A differential row's residual there is an error in y', which IDA's first step
+  // removes in proportion to h; an algebraic row's is an error in y itself, which the corrector
+  // removes whatever h, so the error test can fail down to h_min. That happens in EMT, where
+  // the node without capacitance (a generator terminal) has its voltage from the balance of its
+  // inductive currents over the stray conductance, v = -sum i / g (grid/emt_bus.hpp): the
+  // interpolated currents' error of 1e-9 pu puts v 1e-5 pu off, and through the terminal-voltage
+  // meter an exciter's limited output 63 tolerances off (Kundur, a line trip). No cheap test of
+  // the point tells such an error from a harmless one (a diagonal estimate |F_i / J_ii| fails
+  // every phasor network row, whose real-part balance has only G_ii on its diagonal), so a cheap
+  // restart is speculative: if IDA fails before its first step after it, the restart is done
+  // again from the same point with the solve (Simulator::run, counted as a fallback).
   struct AfterEvent {
     bool unmoved = true, no_worse = true;
   };
@@ -297,6 +310,27 @@ struct Simulator::Impl {
       }
     }
     return a;
+  }
+
+  // The variables with the largest estimated local error against their tolerance, after an
+  // error-test failure: what the step could not resolve.
+  std::string largest_local_errors(int count) {
+    std::vector<double> w(sys.size());
+    if (IDAGetErrWeights(mem, work) != IDA_SUCCESS) return {};
+    std::copy(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + sys.size(), w.begin());
+    if (IDAGetEstLocalErrors(mem, work) != IDA_SUCCESS) return {};
+    const double* err = N_VGetArrayPointer(work);
+    std::vector<std::pair<double, int>> e(sys.size());
+    for (int i = 0; i < sys.size(); ++i) e[i] = {std::fabs(err[i] * w[i]), i};
+    count = std::min(count, sys.size());
+    std::partial_sort(e.begin(), e.begin() + count, e.end(), std::greater<>());
+    std::string out;
+    for (int k = 0; k < count; ++k)
+      out += fmt::format("  {} = {:.6g}: local error {:.3g} tolerances ({})\n",
+                         sys.variables()[e[k].second].name, N_VGetArrayPointer(y)[e[k].second],
+                         e[k].first,
+                         N_VGetArrayPointer(id)[e[k].second] > 0.5 ? "differential" : "algebraic");
+    return out;
   }
 
   // Before the event's re-initialisation (IDA's history still describes the solution up to t).
@@ -397,8 +431,15 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
   // h_smooth: the first step for a continuous mode change (0: none, or not a root event).
   // claims_consistent: every changed component declared its mode change consistent
   // (Component::root_keeps_consistency); owners: the components whose roots fired.
+  // A cheap restart's point (after on_root), kept until IDA's first step after it succeeds.
+  struct Speculative {
+    bool pending = false;
+    double te = 0, h_smooth = 0;
+    std::vector<double> y, yp;
+    std::vector<int> owners;
+  } spec;
   auto restart = [&](double te, double h_smooth, bool claims_consistent,
-                     const std::vector<int>* owners) -> bool {
+                     const std::vector<int>* owners, bool allow_cheap = true) -> bool {
     bool relaxed = false;
     m.store(y_event, yp_event);
     double t_next = std::min({t_end, m.sys.next_event_time(te), t0 + (k_rec)*dt});
@@ -414,11 +455,19 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       Impl::AfterEvent after{false, false};
       if (pass == 0 && (h_smooth > 0 || claims_consistent)) after = m.compare_residual(te);
       const bool unmoved = after.unmoved;
-      const bool cheap = m.opt.cheap_restarts && claims_consistent && after.no_worse;
-      if (pass == 0 && claims_consistent && m.opt.cheap_restarts)
+      const bool cheap = allow_cheap && m.opt.cheap_restarts && claims_consistent && after.no_worse;
+      if (pass == 0 && claims_consistent && m.opt.cheap_restarts && allow_cheap)
         ++(cheap ? m.stats.cheap_restarts : m.stats.consistency_fallbacks);
+      if (cheap) {
+        spec.pending = true;
+        spec.te = te, spec.h_smooth = h_smooth;
+        spec.y = y_event, spec.yp = yp_event;
+        spec.owners = owners ? *owners : std::vector<int>{};
+      }
       std::string err = cheap ? std::string() : m.calc_ic(te, t_next);
-      if (err.empty() && (unmoved || cheap) && h_smooth > 0)
+      // The first step from y'' before the event wherever y stayed continuous (the claim), with
+      // or without the solve: IDACalcIC moves only algebraic y and differential y'.
+      if (err.empty() && (unmoved || claims_consistent) && h_smooth > 0)
         m.check(IDASetInitStep(m.mem, h_smooth), "IDASetInitStep");
       // Staged recovery (after Dynawo): once, retry from the pre-event point with every
       // component in its most solvable mode, e.g. loads at constant impedance.
@@ -483,6 +532,7 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       double tret = t;
       const int flag = IDASolve(m.mem, tout, &tret, m.y, m.yp, IDA_ONE_STEP);
       if (flag >= 0) {
+        spec.pending = false;
         int order = 0;
         if (IDAGetLastOrder(m.mem, &order) == IDA_SUCCESS && order >= 0 && order <= 5)
           ++m.stats.steps_at_order[order];
@@ -502,13 +552,26 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
             m.residual_summary(tret));
         break;
       }
+      if (flag < 0 && spec.pending) {
+        // The cheap restart did not hold: again from its point, with the solve.
+        spec.pending = false;
+        --m.stats.cheap_restarts;
+        ++m.stats.consistency_fallbacks;
+        m.load(spec.y, spec.yp);
+        t = spec.te;
+        if (!restart(spec.te, spec.h_smooth, true, &spec.owners, false)) break;
+        continue;
+      }
       if (flag < 0) {
         res.ok = false;
         res.t_reached = tret;
+        const std::string local =
+            flag == IDA_ERR_FAIL ? m.largest_local_errors(5) : std::string();
         res.message =
-            fmt::format("IDA failed at t = {:.6f} s: {}{}\nworst residual equations:\n{}", tret,
+            fmt::format("IDA failed at t = {:.6f} s: {}{}\nworst residual equations:\n{}{}", tret,
                         flag_name(flag), m.last_error.empty() ? "" : " (" + m.last_error + ")",
-                        m.residual_summary(tret));
+                        m.residual_summary(tret),
+                        local.empty() ? "" : "largest estimated local errors:\n" + local);
         break;
       }
       t = tret;

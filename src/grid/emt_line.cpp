@@ -64,6 +64,15 @@ void EmtLine::connect(const engine::Layout& l) {
     add3(node_[k], i_[k], one, zero);
     add3(node_[k + 1], i_[k], -one, zero);
   }
+  damping_terms_.assign(n, {});
+  if (const double g = data_.damping_g(); g > 0)
+    for (int k = 0; k < n; ++k)
+      for (int p = 0; p < 3; ++p) {
+        const int a = node_[k][p], b = node_[k + 1][p];
+        const int first = static_cast<int>(terms_.size());
+        add(a, a, g), add(a, b, -g), add(b, a, -g), add(b, b, g);
+        damping_terms_[k][p] = {first, first + 1, first + 2, first + 3};
+      }
   if (data_.b1 > 0 || data_.b0 > 0)
     for (int k = 0; k <= n; ++k) add3(node_[k], node_[k], zero, (k == 0 || k == n) ? c_half_ : cap);
   closed_terms_ = terms_;
@@ -125,6 +134,9 @@ void EmtLine::apply_row(int end, int p) {
     terms_[k] = closed_terms_[k];
     if (open && terms_[k].col != row) terms_[k].g = terms_[k].c = 0.0;
   }
+  if (data_.damping_g() > 0)
+    for (int k : damping_terms_[end_section(end)][p])
+      terms_[k].g = open ? 0.0 : closed_terms_[k].g;
 }
 
 void EmtLine::open_phase(int end, int p, double t, double* y, double* yp) {
@@ -144,6 +156,7 @@ Eigen::Matrix2cd EmtLine::abcd(const EmtLineData& d) {
   for (int k = 0; k < n; ++k) {
     cplx z = d.z1 / static_cast<double>(n);
     if (k == n / 2) z += cplx{0.0, -d.series_cap_x_pu};
+    if (d.damping_g() > 0) z = 1.0 / (1.0 / z + d.damping_g());
     sec << 1.0 + z * y / 2.0, z, y * (1.0 + z * y / 4.0), 1.0 + z * y / 2.0;
     m = m * sec;
   }
@@ -160,6 +173,9 @@ void EmtLine::initialise(double t0, double* y, double* yp) {
   const int n = data_.sections;
   std::vector<cplx> z(n, data_.z1 / static_cast<double>(n)), v(n + 1);
   z[cap_section()] += cplx{0.0, -data_.series_cap_x_pu};
+  // The nodes see each section's series branch in parallel with its damping resistor.
+  std::vector<cplx> zn(n);
+  for (int k = 0; k < n; ++k) zn[k] = 1.0 / (1.0 / z[k] + data_.damping_g());
   const cplx ysh{0.0, data_.b1 / n};
   v[0] = v_from0_;
   v[n] = v_to0_;
@@ -167,15 +183,15 @@ void EmtLine::initialise(double t0, double* y, double* yp) {
     Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(n - 1, n - 1);
     Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(n - 1);
     for (int j = 1; j < n; ++j) {
-      a(j - 1, j - 1) = 1.0 / z[j - 1] + 1.0 / z[j] + ysh;
+      a(j - 1, j - 1) = 1.0 / zn[j - 1] + 1.0 / zn[j] + ysh;
       if (j > 1)
-        a(j - 1, j - 2) = -1.0 / z[j - 1];
+        a(j - 1, j - 2) = -1.0 / zn[j - 1];
       else
-        rhs(0) += v[0] / z[0];
+        rhs(0) += v[0] / zn[0];
       if (j < n - 1)
-        a(j - 1, j) = -1.0 / z[j];
+        a(j - 1, j) = -1.0 / zn[j];
       else
-        rhs(j - 1) += v[n] / z[n - 1];
+        rhs(j - 1) += v[n] / zn[n - 1];
     }
     const Eigen::VectorXcd x = a.partialPivLu().solve(rhs);
     for (int j = 1; j < n; ++j) v[j] = x(j - 1);
@@ -199,6 +215,11 @@ double EmtLine::end_current(int p, bool to_end, const double* y, const double* y
   const Phases& v = node_[to_end ? n : 0];
   double i = to_end ? -y[i_[n - 1][p]] : y[i_[0][p]];
   for (int j = 0; j < 3; ++j) i += c_half_(p, j) * yp[v[j]];
+  // The damping resistor's current (zero while its section's breaker is open).
+  if (data_.damping_g() > 0) {
+    const Term& t = terms_[damping_terms_[to_end ? n - 1 : 0][p][to_end ? 3 : 0]];
+    i += t.g * (y[v[p]] - y[node_[to_end ? n - 1 : 1][p]]);
+  }
   return i;
 }
 

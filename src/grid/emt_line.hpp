@@ -35,6 +35,12 @@
 // as it is (no trapped-charge drain modelled). A line with a series capacitor cannot trip yet
 // (the capacitor would keep driving the open section).
 //
+// Damping resistor (option, EmtLineData::damping_r_over_x): a conductance g between the two
+// nodes of each section, in each phase (not coupled: the same g in every sequence), in parallel
+// with the section's R-L branch: F[node k] += g (v_k - v_k+1), F[node k+1] -= g (v_k - v_k+1).
+// It opens with its section's breaker (it is on the line side of it). abcd() includes it, so the
+// power flow of the EMT network has it and the start is exact.
+//
 // Zero-sequence data: the case's r0/x0/b0 if given, else the defaults of io::LineSpec (X0 = 3 X1,
 // R0 = 3 R1, B0 = 0.6 B1). A line without charging (B1 = 0) is one series R-L section.
 #pragma once
@@ -55,6 +61,13 @@ struct EmtLineData {
   double b1 = 0, b0 = 0;        // total charging, all circuits, pu
   int sections = 1;
   double series_cap_x_pu = 0;  // fixed series capacitor in the middle section (0: none)
+  // Damping resistor R_p = damping_r_over_x X1 / n in parallel with each section's series
+  // branch, every phase (0: none; emt_network_params.hpp explains why and what it costs).
+  double damping_r_over_x = 0;
+  // Its conductance per phase, pu: 1 / R_p of one section.
+  double damping_g() const {
+    return damping_r_over_x > 0 ? sections / (damping_r_over_x * z1.imag()) : 0.0;
+  }
 };
 
 class EmtLine : public EmtLinear {
@@ -114,6 +127,8 @@ class EmtLine : public EmtLinear {
   std::array<std::array<bool, 3>, 2> open_{};
   std::array<std::array<double, 3>, 2> opened_at_{};
   std::vector<Term> closed_terms_;  // the terms with every phase closed
+  // Indices in terms_ of the damping conductance's four terms, per section and phase.
+  std::vector<std::array<std::array<int, 4>, 3>> damping_terms_;
   int end_section(int end) const { return end == 0 ? 0 : data_.sections - 1; }
   void open_phase(int end, int p, double t, double* y, double* yp);
   // Terms of phase p's series-current row at end e: open while that end (or, for one section,

@@ -29,7 +29,8 @@ std::string at(const io::SourceLoc& where, const std::string& field) {
 }
 
 // Winding data of a transformer branch with the deltas oriented for the clock.
-EmtTransformerData transformer_data(const Network& net, const Branch& br, int clock) {
+EmtTransformerData transformer_data(const Network& net, const Branch& br, int clock,
+                                    double damping_r_over_x) {
   EmtTransformerData d;
   d.z = 1.0 / br.y_series;
   d.tap = br.tap;
@@ -39,6 +40,7 @@ EmtTransformerData transformer_data(const Network& net, const Branch& br, int cl
   const bool from_hv = kv_from >= kv_to;  // equal voltages: the from side counts as HV
   d.from_delta = delta_for_clock(clock, from_hv);
   d.to_delta = delta_for_clock(clock, !from_hv);
+  d.damping_r_over_x = damping_r_over_x;
   return d;
 }
 
@@ -58,6 +60,7 @@ EmtLineData with_sections(EmtLineData d, const EmtNetworkParams& params) {
           ? static_cast<int>(params.sections)
           : std::max(1, static_cast<int>(std::ceil(EmtLine::electrical_length(d) / theta_max)));
   if (!charged) d.b1 = d.b0 = 0;  // a line with no charging in one sequence: series R-L only
+  d.damping_r_over_x = params.damping_r_over_x;
   return d;
 }
 
@@ -206,6 +209,15 @@ Network emt_equivalent_network(const io::CaseSpec& spec, const Network& net,
     br.y_ft = br.y_tf = y.ft;
     br.y_tt = y.tt;
   }
+  // Transformers: the damping resistor in parallel with the leakage, in both sequences.
+  if (params.damping_r_over_x > 0)
+    for (auto& br : eq.branches) {
+      if (br.kind != Branch::Kind::Transformer) continue;
+      const double g = 1.0 / (params.damping_r_over_x * (1.0 / br.y_series).imag());
+      br.y_series += g;  // the EMT transformer's g is per phase: the same in every sequence
+      br.y0_series += g;
+      update_primitives(br);
+    }
   const auto cap = capacitive_buses(net);
   for (int b = 0; b < static_cast<int>(net.buses.size()); ++b)
     if (!cap[b])
@@ -325,7 +337,8 @@ EmtNetworkInfo add_emt_network(const io::CaseSpec& spec, const Network& net,
     auto drop = [&](int k) {
       const auto& br = net.branches[k];
       if (br.kind != Branch::Kind::Transformer) return 0.0;
-      return transformer_shift(transformer_data(net, br, clock)) - br.phase_rad;
+      return transformer_shift(transformer_data(net, br, clock, params.damping_r_over_x)) -
+             br.phase_rad;
     };
     std::vector<bool> seen(nb, false);
     std::vector<int> order(nb);
@@ -444,7 +457,9 @@ EmtNetworkInfo add_emt_network(const io::CaseSpec& spec, const Network& net,
         sys.emplace<EmtSeriesCap>(br.id, vars, d.series_cap_x_pu, omega);
       }
     } else if (br.kind == Branch::Kind::Transformer) {
-      auto& tr = sys.emplace<EmtTransformer>(br.id, from, to, transformer_data(net, br, clock),
+      auto& tr = sys.emplace<EmtTransformer>(br.id, from, to,
+                                             transformer_data(net, br, clock,
+                                                              params.damping_r_over_x),
                                              omega, s_base, net.buses[br.to].v_base_kv);
       tr.set_initial_voltages(v_emt(br.from), v_emt(br.to));
     }

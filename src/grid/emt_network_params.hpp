@@ -22,6 +22,19 @@ struct EmtNetworkParams {
   // with the time constant g L of its inductive branches (g = 1e-6: ~1e-9 s, which IDA's error
   // test cannot step over; measured in tests/grid/test_emt_devices.cpp).
   double stray_g_pu = 1e-4;
+  // Damping resistors (0: none): R_p = damping_r_over_x X in parallel with the series branch of
+  // every line pi section (X its positive-sequence reactance) and every transformer leakage, per
+  // phase. Why: the constant-parameter network's LC modes (hundreds of Hz to 5 kHz, between the
+  // leakages and the line charging) are damped only by R/2L, 0.06 % at 4.7 kHz in the Kundur
+  // network (docs/design.md, "EMT step size"), while real lines and transformers lose far more at
+  // kHz (skin effect, eddy currents); every valve event and every step's own error excites them,
+  // and IDA's error test then resolves their ringing. A resistor across an inductance is the
+  // classical remedy (the parallel damping resistor of Alvarado, Lasseter & Sanchez, IEEE Trans.
+  // PAS-102(12), 1983; EMTP Theory Book, Dommel 1986, §2): at the fundamental it adds
+  // R_eff = X / damping_r_over_x to the branch (a loss of 1/damping_r_over_x of the branch's
+  // reactive power), at f it damps a mode through that branch with Q = damping_r_over_x f0 / f.
+  // The power flow of emt_equivalent_network includes it.
+  double damping_r_over_x = 0;
   // IEC clock number of every wye-delta transformer (emt_transformer.hpp): 1 = the low-voltage
   // side lags by 30° (ANSI/IEEE C57.12.00), 11 = it leads (the common IEC step-up YNd11).
   std::string delta_clock = "1";
@@ -54,6 +67,13 @@ struct EmtNetworkParams {
               .max = 1e-2,
               .min_open = true,
               .doc = "stray conductance per phase at nodes without capacitance"});
+    v.num("damping_r_over_x", damping_r_over_x,
+          Num{.def = 0.0,
+              .min = 0,
+              .max = 1e6,
+              .doc = "damping resistor R_p = damping_r_over_x X in parallel with every line "
+                     "section and transformer leakage (0: none); a loss of 1/damping_r_over_x of "
+                     "the branch's reactive power at the fundamental"});
     v.text("delta_clock", delta_clock,
            {.def = std::string("1"),
             .choices = {"1", "11"},

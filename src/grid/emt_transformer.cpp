@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <array>
+
 #include <stdexcept>
 
 namespace tcsim::grid {
@@ -77,6 +79,15 @@ void EmtTransformer::connect(const engine::Layout& l) {
   add3(i_, vt_, wt_, zero);
   add3(vf_, i_, wf_.transpose() / data_.tap, zero);
   add3(vt_, i_, -wt_.transpose(), zero);
+  // The damping resistor across the leakage, in the winding coordinates the leakage sees:
+  // i_p = g (W_f v_f / t - W_t v_t), leaving the from node through W_fᵀ/t, entering the to node.
+  if (const double g = data_.damping_g(); g > 0) {
+    const Mat3 a = wf_ / data_.tap, b = wt_;
+    add3(vf_, vf_, g * a.transpose() * a, zero);
+    add3(vf_, vt_, -g * a.transpose() * b, zero);
+    add3(vt_, vf_, -g * b.transpose() * a, zero);
+    add3(vt_, vt_, g * b.transpose() * b, zero);
+  }
 }
 
 void EmtTransformer::initialise(double t0, double* y, double* yp) {
@@ -97,10 +108,18 @@ void EmtTransformer::signal_names(std::vector<std::string>& names) const {
 
 void EmtTransformer::signals(double, const double* y, const double*, double* out) const {
   double p_from = 0;
-  for (int p = 0; p < 3; ++p) out[p] = y[i_[p]] * i_base_to_ka_;
+  // Winding currents: the leakage's plus the damping resistor's, g (W_f v_f / t - W_t v_t).
+  const double g = data_.damping_g();
+  std::array<double, 3> iw{};
+  for (int p = 0; p < 3; ++p) {
+    iw[p] = y[i_[p]];
+    for (int j = 0; g > 0 && j < 3; ++j)
+      iw[p] += g * (wf_(p, j) * y[vf_[j]] / data_.tap - wt_(p, j) * y[vt_[j]]);
+    out[p] = iw[p] * i_base_to_ka_;
+  }
   // Power entering at the from side: v_fromᵀ W_fᵀ i / t.
   for (int p = 0; p < 3; ++p)
-    for (int j = 0; j < 3; ++j) p_from += y[vf_[p]] * wf_(j, p) * y[i_[j]] / data_.tap;
+    for (int j = 0; j < 3; ++j) p_from += y[vf_[p]] * wf_(j, p) * iw[j] / data_.tap;
   out[3] = 2.0 / 3.0 * s_base_ * p_from;
 }
 

@@ -40,6 +40,10 @@ struct EmtTransformerData {
   double tap = 1.0;
   Winding from_winding = Winding::GroundedWye, to_winding = Winding::GroundedWye;
   DeltaOrientation from_delta = DeltaOrientation::Ab, to_delta = DeltaOrientation::Ab;
+  // Damping resistor R_p = damping_r_over_x X in parallel with the leakage, each phase (0: none;
+  // emt_network_params.hpp).
+  double damping_r_over_x = 0;
+  double damping_g() const { return damping_r_over_x > 0 ? 1.0 / (damping_r_over_x * z.imag()) : 0.0; }
 };
 
 // Winding matrix W of a connection, and its positive-sequence gain (u = w v).

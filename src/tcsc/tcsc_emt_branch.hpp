@@ -97,6 +97,9 @@ class TcscEmtBranch : public engine::Block<TcscEmtBranch, 17, 15> {
     return i >= 3 && i < 6 ? valve_[i - 3].turn_off_direction() : 0;
   }
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // A gate pulse and a turn-off change only the reactor current's differential equation, at its
+  // zero: y stays continuous and on_root writes the y' jump (0 or v_C / L).
+  bool root_keeps_consistency(int i) const override { return i < 6; }
   // Gate pulses held back by the minimum-firing-angle guard.
   double next_event_time(double t) const override;
   bool on_time_event(double t, double* y, double* yp) override;
