@@ -27,7 +27,7 @@ EmtFault::EmtFault(std::string id, std::string bus, const EmtFaultData& d, doubl
 void EmtFault::connect(const engine::Layout& l) {
   v_ = require_bus(l, bus_);
   terms_.clear();
-  add3(v_, v_, Mat3::Zero(), Mat3::Zero());  // all nine entries; values by mode
+  add3(v_, v_, Mat3::Zero(), Mat3::Zero(), true);  // all nine entries; values by mode
 }
 
 void EmtFault::initialise(double, double*, double*) {

@@ -17,9 +17,11 @@ void EmtLinear::jacobian(double, const double*, const double*, double a, double 
     values[slots_[k]] += a * terms_[k].g + b * terms_[k].c;
 }
 
-void EmtLinear::add3(const Phases& rows, const Phases& cols, const Mat3& g, const Mat3& c) {
+void EmtLinear::add3(const Phases& rows, const Phases& cols, const Mat3& g, const Mat3& c,
+                     bool keep_zeros) {
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) add(rows[i], cols[j], g(i, j), c(i, j));
+    for (int j = 0; j < 3; ++j)
+      if (keep_zeros || g(i, j) != 0.0 || c(i, j) != 0.0) add(rows[i], cols[j], g(i, j), c(i, j));
 }
 
 Phases EmtLinear::declare_phases(engine::Layout& l, const std::string& quantity,

@@ -88,8 +88,11 @@ class EmtLinear : public engine::Component {
   virtual void forcing(double /*t*/, double* /*F*/) const {}
 
   void add(int row, int col, double g, double c = 0.0) { terms_.push_back({row, col, g, c}); }
-  // F[rows] += G y[cols] + C y'[cols], every entry (zeros too, so a mode may fill them later).
-  void add3(const Phases& rows, const Phases& cols, const Mat3& g, const Mat3& c);
+  // F[rows] += G y[cols] + C y'[cols]. Entries zero in both G and C are left out (half of a
+  // line's terms: the identities' off-diagonals), unless keep_zeros: a device whose modes fill
+  // them later (EmtFault) keeps all nine, at fixed positions.
+  void add3(const Phases& rows, const Phases& cols, const Mat3& g, const Mat3& c,
+            bool keep_zeros = false);
   // Own variables <name()>.<quantity>a, b, c.
   Phases declare_phases(engine::Layout& l, const std::string& quantity, engine::VarType type,
                         double abstol_scale = 1.0);
