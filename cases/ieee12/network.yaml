@@ -245,6 +245,19 @@ simulation:
   formulation: phasor
   rtol: 1.0e-6
   atol: 1.0e-8
+  # With --set simulation.formulation=emt (our choices, not [R]'s: the paper's PSCAD network
+  # data are not published). Damping resistors R_p = 300 X across every line section and
+  # transformer leakage stand for the kHz losses the constant-parameter network lacks (their
+  # fundamental-frequency loss is 1/300 of each branch's reactive power, less than a real
+  # step-up's X/R of 40-60 would lose); EMT's own relative tolerance: on three-area A (3 s
+  # through the fault) rtol 1e-5 stays within 8e-4 deg and 0.036 MW of rtol 1e-7 (docs/design.md,
+  # "EMT step size"); 1e-4 (0.011 deg, 0.33 MW) puts up to 1e-3 pu of integration noise on the
+  # 12-bus machines' terminal voltages. atol stays 1e-8: the terminals are nodes without
+  # capacitance, whose voltages carry 0.1 atol / stray_g_pu (emt_bus.cpp). Remove both for the
+  # undamped network at the phasor tolerances.
+  emt:
+    damping_r_over_x: 300
+    rtol: 1.0e-5
 
 record:
   dt: 0.01           # s

@@ -130,8 +130,9 @@ CaseRun simulate_plant(const io::CaseSpec& spec, const std::string& case_path) {
 engine::SolverOptions solver_options(const io::CaseSpec& spec) {
   const auto& sim = spec.simulation;
   engine::SolverOptions opt;
-  opt.rtol = sim.rtol;
-  opt.atol = sim.atol;
+  const bool emt = sim.formulation == "emt";
+  opt.rtol = emt && sim.emt.rtol > 0 ? sim.emt.rtol : sim.rtol;
+  opt.atol = emt && sim.emt.atol > 0 ? sim.emt.atol : sim.atol;
   opt.max_step = sim.max_step;
   opt.max_num_steps = sim.max_num_steps;
   opt.max_order = static_cast<int>(sim.max_order);

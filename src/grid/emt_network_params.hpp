@@ -35,6 +35,12 @@ struct EmtNetworkParams {
   // reactive power), at f it damps a mode through that branch with Q = damping_r_over_x f0 / f.
   // The power flow of emt_equivalent_network includes it.
   double damping_r_over_x = 0;
+  // IDA's tolerances for an EMT run (0: simulation.rtol / atol). A case written for both
+  // formulations keeps its phasor tolerances and gives EMT its own: the waveforms ring after
+  // every valve event and a tolerance that suits the 0-5 Hz swings costs EMT steps it needs not
+  // (three-area A, 3 s with the fault, against rtol 1e-7: rtol 1e-4 is within 0.011 deg and
+  // 0.33 MW on the tie, docs/design.md "EMT step size").
+  double rtol = 0, atol = 0;
   // IEC clock number of every wye-delta transformer (emt_transformer.hpp): 1 = the low-voltage
   // side lags by 30° (ANSI/IEEE C57.12.00), 11 = it leads (the common IEC step-up YNd11).
   std::string delta_clock = "1";
@@ -74,6 +80,10 @@ struct EmtNetworkParams {
               .doc = "damping resistor R_p = damping_r_over_x X in parallel with every line "
                      "section and transformer leakage (0: none); a loss of 1/damping_r_over_x of "
                      "the branch's reactive power at the fundamental"});
+    v.num("rtol", rtol,
+          Num{.def = 0.0, .min = 0, .max = 1e-1, .doc = "IDA relative tolerance in EMT (0: simulation.rtol)"});
+    v.num("atol", atol,
+          Num{.def = 0.0, .min = 0, .max = 1e-1, .doc = "IDA absolute tolerance in EMT (0: simulation.atol)"});
     v.text("delta_clock", delta_clock,
            {.def = std::string("1"),
             .choices = {"1", "11"},

@@ -280,7 +280,7 @@ struct SimulationSpec {
     v.integer("max_num_steps", max_num_steps, {.def = 100000, .min = 1, .doc = "most IDA internal steps between two outputs (record instants, events) before the run stops with IDA_TOO_MUCH_WORK"});
     v.integer("max_order", max_order, {.def = 5, .min = 1, .max = 5, .doc = "highest BDF order IDA may use; 5 (IDA's) takes the fewest steps on the phasor and the EMT cases (measured, docs/design.md)"});
     v.integer("seed", seed, {.def = 1, .min = 0, .doc = "seed of every random source in the case"});
-    v.sub("emt", emt, {.doc = "EMT network options (formulation emt): pi sections per line, stray conductance, delta clock"});
+    v.sub("emt", emt, {.doc = "EMT options (formulation emt): pi sections per line, stray conductance, damping resistors, delta clock, EMT tolerances"});
   }
 };
 
