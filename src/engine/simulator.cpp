@@ -188,7 +188,6 @@ struct Simulator::Impl {
       // give the consistent-initialisation Newton more room than IDA's defaults (10/4/5).
       check(IDASetMaxNumItersIC(mem, 50), "IDASetMaxNumItersIC");
       check(IDASetMaxNumJacsIC(mem, 20), "IDASetMaxNumJacsIC");
-      check(IDASetMaxNumStepsIC(mem, 20), "IDASetMaxNumStepsIC");
       if (sys.num_roots() > 0) check(IDARootInit(mem, sys.num_roots(), root_fn), "IDARootInit");
       initialised = true;
     } else {
@@ -206,9 +205,16 @@ struct Simulator::Impl {
   }
 
   // IDACalcIC from the current (y, yp): algebraic y and differential y' are recomputed.
-  std::string calc_ic(double t, double t_next) {
+  // first_try: one pseudo-step size instead of 20, for the first attempt after an event, which
+  // the staged recovery follows if it fails. A point with no solution (a bolted fault at a
+  // constant-power load's bus) fails in the line search at each of IDA's ten-fold cuts of the
+  // pseudo-step: on the NPCC fault case that failure cost 8 664 residuals and 8 419 backtracks,
+  // 45 % of the run's instructions; with one step it costs 149 residuals. Every solve that
+  // succeeded in that run did so at its first step. The retry has the full budget.
+  std::string calc_ic(double t, double t_next, bool first_try = false) {
     const double dt = std::max(1e-6, std::min(1e-3, t_next - t));
     ++stats.consistency_solves;
+    check(IDASetMaxNumStepsIC(mem, first_try ? 1 : 20), "IDASetMaxNumStepsIC");
     const int flag = IDACalcIC(mem, IDA_YA_YDP_INIT, t + dt);
     if (flag < 0) return fmt::format("{} {}", flag_name(flag), last_error);
     IDAGetConsistentIC(mem, y, yp);
@@ -417,18 +423,19 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       const bool cheap = m.opt.cheap_restarts && claims_consistent && after.no_worse;
       if (pass == 0 && claims_consistent && m.opt.cheap_restarts)
         ++(cheap ? m.stats.cheap_restarts : m.stats.consistency_fallbacks);
-      std::string err = cheap ? std::string() : m.calc_ic(te, t_next);
+      std::string err = cheap ? std::string() : m.calc_ic(te, t_next, pass == 0);
       if (err.empty() && (unmoved || cheap) && h_smooth > 0)
         m.check(IDASetInitStep(m.mem, h_smooth), "IDASetInitStep");
       // Staged recovery (after Dynawo): once, retry from the pre-event point with every
-      // component in its most solvable mode, e.g. loads at constant impedance.
+      // component in its most solvable mode, e.g. loads at constant impedance, and the full
+      // budget (also when nothing relaxes: the first try had one pseudo-step only). The retry
+      // starts from the pre-event point, as the first try at pass 0 did.
       if (!err.empty() && !relaxed) {
         relaxed = true;
         m.load(y_event, yp_event);
-        if (m.sys.relax_for_consistency(te, y_event.data(), yp_event.data())) {
-          m.init_ida(te);
-          err = m.calc_ic(te, t_next);
-        }
+        m.sys.relax_for_consistency(te, y_event.data(), yp_event.data());
+        m.init_ida(te);
+        err = m.calc_ic(te, t_next);
       }
       if (!err.empty()) {
         res.ok = false;

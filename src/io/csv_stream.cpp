@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <filesystem>
 #include <stdexcept>
 
@@ -20,9 +21,21 @@ void CsvStream::append_header(std::string& out, const std::vector<std::string>& 
   out += '\n';
 }
 
+// %.10g through std::to_chars (general format, precision 10: printf's %.10g by the standard, the
+// same text fmt's "{:.10g}" gave): a fifth of the instructions of fmt's precision path, which was
+// 15 % of the NPCC fault run's instructions (303 signals x 1 083 rows).
+void CsvStream::append_number(std::string& out, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
+  out.append(buf, r.ptr);
+}
+
 void CsvStream::append_row(std::string& out, double t, const double* values, std::size_t n) {
-  fmt::format_to(std::back_inserter(out), "{:.10g}", t);
-  for (std::size_t j = 0; j < n; ++j) fmt::format_to(std::back_inserter(out), ",{:.10g}", values[j]);
+  append_number(out, t);
+  for (std::size_t j = 0; j < n; ++j) {
+    out += ',';
+    append_number(out, values[j]);
+  }
   out += '\n';
 }
 

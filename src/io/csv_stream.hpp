@@ -27,6 +27,8 @@ class CsvStream {
 
   // The text of one row, "t,v1,...,vn\n" (%.10g: round-trip-stable, deterministic), appended.
   static void append_row(std::string& out, double t, const double* values, std::size_t n);
+  // One value as %.10g.
+  static void append_number(std::string& out, double v);
   static void append_header(std::string& out, const std::vector<std::string>& names);
 
  private:

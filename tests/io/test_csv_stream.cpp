@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -79,5 +80,26 @@ TEST(CsvStream, AnUnwritablePathIsAClearError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent_dir_tcsim/timeseries.csv.tmp: cannot open for writing"),
               std::string::npos);
+  }
+}
+
+// The row text is printf's %.10g (it was fmt's "{:.10g}" before std::to_chars wrote it, and the
+// files must not change): compared on values that need all ten digits, round in the tenth,
+// switch between fixed and exponent form, and on zeros, denormals and non-finite values.
+TEST(CsvStream, NumbersAreWrittenAsPrintfPercentTenG) {
+  std::vector<double> v = {0.0,     -0.0,    1.0,    -1.0,   0.1,     1e-5,   1e-4,    123456789.0,
+                           1234567890.0, 12345678901.0, 9.9999999995, 9.99999999949, 0.5e-300,
+                           4.9e-324, 1.7976931348623157e308, -2.5e-7, 100.0, 1e10, 1e16,
+                           INFINITY, -INFINITY, NAN};
+  for (int k = 1; k < 20000; ++k) {
+    v.push_back(std::sin(0.37 * k) * std::pow(10.0, k % 41 - 20));
+    v.push_back(1.0 / k);
+  }
+  for (double x : v) {
+    std::string got;
+    CsvStream::append_number(got, x);
+    char want[64];
+    std::snprintf(want, sizeof want, "%.10g", x);
+    EXPECT_EQ(got, std::string(want)) << "value " << x;
   }
 }
