@@ -48,6 +48,10 @@ class PhasorLoad : public engine::Block<PhasorLoad, 2, 2> {
   int num_roots() const override { return 1; }
   void roots(double t, const double* y, const double* yp, double* g) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // Asked after on_root: going low where |V| falls through Vth keeps the point consistent (both
+  // characteristics draw the same current at Vth, where the low mode's impedance is fitted); going
+  // back at Vth + hysteresis is a jump of the load current, which needs the consistency solve.
+  bool root_keeps_consistency(int) const override { return mode_ == Mode::Low; }
   bool settle_modes(double t, const double* y, const double* yp) override;
   int root_direction(int i) const override;
   bool relax_for_consistency(double t, const double* y, const double* yp) override;

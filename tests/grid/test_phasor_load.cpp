@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 #include "engine/system.hpp"
 #include "grid/phasor_bus.hpp"
@@ -106,4 +107,37 @@ TEST(PhasorLoad, LowVoltageModeHasHysteresis) {
   r.load->roots(0.0, r.y.data(), r.yp.data(), &g);
   EXPECT_NEAR(g, 2 * h, 1e-12);  // watching for the fall through 0.7
   EXPECT_EQ(r.load->root_direction(0), -1);
+}
+
+// Going low where |V| falls through Vth restarts without the consistency solve
+// (Component::root_keeps_consistency): the low mode's constant impedance is fitted at Vth, so the
+// load draws the same current there in both modes and the residual does not move. Going back at
+// Vth + hysteresis is a jump of the load current (1.218 to 1.167 pu here): not claimed.
+TEST(PhasorLoad, GoingLowAtTheThresholdLeavesTheResidualUnmoved) {
+  LoadRig r({.z = 0.2, .i = 0.3, .p = 0.5}, {.z = 0.1, .i = 0.1, .p = 0.8});
+  r.y[r.vr] = 0.7 * std::cos(0.3);  // on the threshold, off the real axis
+  r.y[r.vi] = 0.7 * std::sin(0.3);
+  auto residual = [&] {
+    std::vector<double> f(r.sys.size());
+    r.sys.residual(0.0, r.y.data(), r.yp.data(), f.data());
+    return f;
+  };
+  const auto before = residual();
+  ASSERT_GT(std::hypot(before[r.vr], before[r.vi]), 0.5);  // the load's current, > 0.5 pu
+  ASSERT_TRUE(r.load->on_root(0, -1, 0.0, r.y.data(), r.yp.data()));
+  ASSERT_EQ(r.load->mode(), grid::PhasorLoad::Mode::Low);
+  EXPECT_TRUE(r.sys.root_keeps_consistency(0));
+  const auto low = residual();
+  for (int k : {r.vr, r.vi}) EXPECT_NEAR(low[k], before[k], 1e-15 * std::fabs(before[k])) << k;  // rounding
+  // Back to normal where the rising voltage crosses Vth + hysteresis: the current jumps.
+  const double v_up = 0.7 + grid::PhasorLoad::kDefaultHysteresisPu;
+  r.y[r.vr] = v_up * std::cos(0.3);
+  r.y[r.vi] = v_up * std::sin(0.3);
+  const auto low_up = residual();
+  ASSERT_TRUE(r.load->on_root(0, +1, 0.0, r.y.data(), r.yp.data()));
+  EXPECT_FALSE(r.sys.root_keeps_consistency(0));
+  const auto normal_up = residual();
+  std::printf("load current at Vth + hysteresis: low %.6f, normal %.6f pu\n", std::hypot(low_up[r.vr], low_up[r.vi]),
+              std::hypot(normal_up[r.vr], normal_up[r.vi]));
+  EXPECT_GT(std::fabs(normal_up[r.vr] - low_up[r.vr]), 1e-3);
 }
