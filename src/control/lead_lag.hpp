@@ -47,6 +47,8 @@ class LeadLag : public engine::Block<LeadLag, 5, 4> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // The static output clamp switches where u = K y2 equals the limit: consistent.
+  bool root_keeps_consistency(int) const override { return true; }
   bool settle_modes(double t, const double* y, const double* yp) override;
 
   // ctrl.<id>.u, .u_unlimited (K y2), .washout (w), .input (v).

@@ -183,7 +183,7 @@ int ExciterESST3A::root_direction(int i) const {
   }
 }
 
-bool ExciterESST3A::on_root(int i, int dir, double, double* y, double*) {
+bool ExciterESST3A::on_root(int i, int dir, double, double* y, double* yp) {
   switch (i) {
     case 0:
     case 1:
@@ -192,13 +192,13 @@ bool ExciterESST3A::on_root(int i, int dir, double, double* y, double*) {
     case 3:
       if (!TA_dyn()) return vr_st_.on_root(i - 2, dir);
       if (!vr_nw_.on_root(i - 2, dir)) return false;
-      if (vr_nw_.held()) y[var_[VR]] = vr_nw_.limit(p_.VRMAX, p_.VRMIN);  // exactly on the limit
+      vr_nw_.hold_on_limit(y[var_[VR]], yp[var_[VR]], p_.VRMAX, p_.VRMIN);  // on it, VR' = 0
       return true;
     case 4:
     case 5:
       if (!TM_dyn()) return vm_st_.on_root(i - 4, dir);
       if (!vm_nw_.on_root(i - 4, dir)) return false;
-      if (vm_nw_.held()) y[var_[VM]] = vm_nw_.limit(p_.VMMAX, p_.VMMIN);
+      vm_nw_.hold_on_limit(y[var_[VM]], yp[var_[VM]], p_.VMMAX, p_.VMMIN);
       return true;
     case 6:
     case 7:

@@ -81,6 +81,11 @@ class ExciterESST3A : public engine::Block<ExciterESST3A, 11, 5> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // Restarts without the consistency solve (Component::root_keeps_consistency): every limit
+  // (static, or non-windup with the held lag's derivative written), and the FEX breakpoints at
+  // IN = 0 and 1, where FEX is continuous. Not the breakpoints at 0.433 and 0.75: the standard's
+  // rounded constants step FEX there (by 1.5e-4 and 1.3e-5), a jump of Efd.
+  bool root_keeps_consistency(int i) const override { return i < 10 || i == 10 || i == 13; }
   bool settle_modes(double t, const double* y, const double* yp) override;
   double next_event_time(double t) const override { return steps_.next_after(t); }
   bool on_time_event(double t, double* y, double* yp) override;

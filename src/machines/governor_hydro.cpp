@@ -92,8 +92,15 @@ int GovernorHydro::root_direction(int i) const {
   }
 }
 
-bool GovernorHydro::on_root(int i, int dir, double, double*, double*) {
-  return i < 2 ? vel_.on_root(i, dir) : pi_.on_root(i - 2, dir);
+bool GovernorHydro::on_root(int i, int dir, double, double* y, double* yp) {
+  if (i < 2) return vel_.on_root(i, dir);
+  if (!pi_.on_root(i - 2, dir)) return false;
+  // The integrator freezes at a gate limit and runs again when released: its derivative jumps,
+  // and is written here for the new mode (Tr xi' = el / r free, 0 clamped) so that the point
+  // stays consistent (root_keeps_consistency).
+  const auto x = local(y);
+  yp[var_[XI]] = pi_.mode == Lim::Free ? vel_.out(x[E], p_.VELM, -p_.VELM) / (p_.r * p_.Tr) : 0.0;
+  return true;
 }
 
 bool GovernorHydro::settle_modes(double, const double* y, const double*) {

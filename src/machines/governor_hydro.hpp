@@ -57,6 +57,9 @@ class GovernorHydro : public engine::Block<GovernorHydro, 7, 6> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // The velocity and gate clamps switch where their two modes agree; at a gate limit on_root
+  // writes the integrator's derivative jump (Component::root_keeps_consistency).
+  bool root_keeps_consistency(int) const override { return true; }
   bool settle_modes(double t, const double* y, const double* yp) override;
   double next_event_time(double t) const override;
   bool on_time_event(double t, double* y, double* yp) override;

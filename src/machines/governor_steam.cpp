@@ -82,10 +82,10 @@ int GovernorSteam::root_direction(int i) const {
   }
 }
 
-bool GovernorSteam::on_root(int i, int dir, double, double* y, double*) {
+bool GovernorSteam::on_root(int i, int dir, double, double* y, double* yp) {
   if (i < 2) return rate_.on_root(i, dir);
   if (!gate_.on_root(i - 2, dir)) return false;
-  if (gate_.held()) y[var_[GV]] = gate_.limit(p_.Pmax, p_.Pmin);
+  gate_.hold_on_limit(y[var_[GV]], yp[var_[GV]], p_.Pmax, p_.Pmin);  // on the limit, gv' = 0
   return true;
 }
 

@@ -56,6 +56,8 @@ class GovernorSteam : public engine::Block<GovernorSteam, 8, 7> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // Static rate limits and the non-windup valve limit (engine/limiter.hpp): consistent.
+  bool root_keeps_consistency(int) const override { return true; }
   bool settle_modes(double t, const double* y, const double* yp) override;
   double next_event_time(double t) const override;
   bool on_time_event(double t, double* y, double* yp) override;

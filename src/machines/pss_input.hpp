@@ -183,6 +183,8 @@ struct PssOutputStage {
   }
   int root_direction(int i) const { return i == 0 ? clamp.dir_hi() : i == 1 ? clamp.dir_lo() : 0; }
   bool on_root(int i, int dir) { return i < 2 ? clamp.on_root(i, dir) : cut.on_root(i - 2, dir); }
+  // The static clamp switches where its modes agree; the cut-off steps the output to or from 0.
+  static bool keeps_consistency(int i) { return i < 2; }
   bool settle(double y, double vct) {
     const bool changed = clamp.settle(y, LSMAX, LSMIN);
     return cut.settle(vct) || changed;

@@ -49,6 +49,7 @@ class PssSt2cut : public engine::Block<PssSt2cut, 16, 7> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  bool root_keeps_consistency(int i) const override { return PssOutputStage::keeps_consistency(i); }
   bool settle_modes(double t, const double* y, const double* yp) override;
 
   void signal_names(std::vector<std::string>& names) const override;

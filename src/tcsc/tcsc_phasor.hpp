@@ -44,6 +44,9 @@ class TcscPhasor : public engine::Block<TcscPhasor, 8, 7> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override { return ctl_.root_direction(i); }
   bool on_root(int i, int dir, double, double*, double*) override { return ctl_.on_root(i, dir); }
+  // Both clamps are static and the back-calculation term is zero on the limit (y_sat = y), so
+  // the two modes agree at every root (Component::root_keeps_consistency).
+  bool root_keeps_consistency(int) const override { return true; }
   bool settle_modes(double t, const double* y, const double* yp) override;
 
   void signal_names(std::vector<std::string>& names) const override;
