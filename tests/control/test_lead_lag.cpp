@@ -306,3 +306,43 @@ TEST(LeadLag, RejectsImproperStagesAndMissingInput) {
     EXPECT_NE(w.find("gen.G9.omega"), std::string::npos) << w;
   }
 }
+
+// The static output clamp restarts without the consistency solve
+// (Component::root_keeps_consistency): at a consistent point where K y2 equals the limit (a
+// first system finds K y2 right after an input step, a second has u_max exactly there), the
+// clamped and the free output are the same number, so firing the root leaves the residual zero.
+TEST(LeadLag, OutputClampEngagesWithTheResidualZero) {
+  auto point_after_step = [](const LeadLagParams& p, engine::System& sys, std::vector<double>& y,
+                             std::vector<double>& yp) -> LeadLag& {
+    auto& src = sys.emplace<Source>(1.0);
+    src.steps = {{0.5, 0.1}};
+    auto& ll = sys.emplace<LeadLag>("pss", p, "src.in.x", 1.5);
+    sys.finalise();
+    sys.initialise(y, yp);
+    EXPECT_TRUE(sys.on_time_event(0.5, y.data(), yp.data()));
+    engine::Simulator sim(sys, {.rtol = 1e-14, .atol = 1e-16});
+    EXPECT_EQ(sim.make_consistent(0.5, y, yp), "");
+    return ll;
+  };
+  LeadLagParams p = full_params();
+  std::vector<double> y, yp;
+  {
+    engine::System a;
+    const LeadLag& ll = point_after_step(p, a, y, yp);
+    p.u_max = ll.u_unlimited(y.data());
+  }
+  ASSERT_GT(p.u_max, 0.1);
+  engine::System sys;
+  LeadLag& ll = point_after_step(p, sys, y, yp);
+  ASSERT_EQ(ll.mode(), Lim::Free);
+  ASSERT_EQ(ll.u_unlimited(y.data()), p.u_max);
+  const double before = sys.residual_report(0.5, y.data(), yp.data(), 1).max_abs;
+  ASSERT_LT(before, 1e-12);
+  int root = 0;
+  while (sys.components()[sys.root_owner(root)].get() != &ll) ++root;
+  ASSERT_TRUE(sys.on_root(root, +1, 0.5, y.data(), yp.data()));
+  EXPECT_EQ(ll.mode(), Lim::High);
+  EXPECT_TRUE(sys.root_keeps_consistency(root));
+  EXPECT_TRUE(sys.root_keeps_consistency(root + 1));
+  EXPECT_LT(sys.residual_report(0.5, y.data(), yp.data(), 1).max_abs, 1e-12);
+}
