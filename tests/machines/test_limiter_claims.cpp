@@ -1,9 +1,10 @@
-// Limiter events declared consistent (Component::root_keeps_consistency) in the ESST3A exciter
-// and the steam (IEEEG1) and hydro governors: at a consistent point exactly on the limit, the
-// residual right after on_root is zero to rounding, engaging (the held lag's or frozen
-// integrator's y' jump written by on_root) and releasing; the ESST3A FEX breakpoints where the
-// standard's rounded constants step FEX are not claimed. The rigs put the limit exactly at the
-// value the signal has at the consistent point (a first rig finds that value).
+// Limiter events declared consistent (Component::root_keeps_consistency) in the ESST3A exciter,
+// the steam (IEEEG1) and hydro governors and the PSS output stage (IEEEST; ST2CUT shares it): at a
+// consistent point exactly on the limit, the residual right after on_root is zero to rounding,
+// engaging (the held lag's or frozen integrator's y' jump written by on_root) and releasing; the
+// ESST3A FEX breakpoints where the standard's rounded constants step FEX are not claimed. The rigs
+// put the limit exactly at the value the signal has at the consistent point (a first rig finds that
+// value).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "machines/exciter_esst3a.hpp"
 #include "machines/governor_hydro.hpp"
 #include "machines/governor_steam.hpp"
+#include "machines/pss_ieeest.hpp"
 #include "test_exciter_governor_util.hpp"
 
 using namespace tcsim::machines;
@@ -240,4 +242,57 @@ TEST(LimiterClaims, Esst3aFexStepsAreNotClaimed) {
   EXPECT_FALSE(r.sys.root_keeps_consistency(r.root(11)));  // 0.433
   EXPECT_FALSE(r.sys.root_keeps_consistency(r.root(12)));  // 0.75
   EXPECT_TRUE(r.sys.root_keeps_consistency(r.root(13)));   // IN = 1
+}
+
+namespace {
+
+// IEEEST on speed (ICS 1) with no filter and no lead-lags: the washout output, K T5/T6 dw right
+// after a speed step, is what the output clamp sees.
+IeeestParams washout_only() {
+  IeeestParams p;
+  p.ICS = 1;
+  p.KS = 5;
+  p.T5 = 2, p.T6 = 2;
+  p.LSMAX = 10, p.LSMIN = -10;
+  return p;
+}
+
+struct PssRig {
+  System sys;
+  Source* omega = nullptr;
+  PssIeeest* pss = nullptr;
+  explicit PssRig(const IeeestParams& p) {
+    omega = &sys.emplace<Source>("gen.G1.omega", 1.0);
+    sys.emplace<Source>("bus.B1.vr", 1.0);
+    sys.emplace<Source>("bus.B1.vi", 0.2);
+    pss = &sys.emplace<PssIeeest>("G1", "B1", p);
+    sys.finalise();
+  }
+  int root(int k) const { return first_root_of(sys, pss) + k; }
+};
+
+}  // namespace
+
+TEST(LimiterClaims, PssOutputClampEngagesWithTheResidualZeroTheCutOffIsNotClaimed) {
+  IeeestParams p = washout_only();
+  const double t1 = 0.1, dw = 0.01;
+  double vs_after = 0;
+  {
+    PssRig a(p);
+    std::vector<double> y, yp;
+    speed_step(a, t1, dw, y, yp);
+    vs_after = y[a.sys.layout().find("pss.G1.vs")];
+  }
+  ASSERT_NEAR(vs_after, p.KS * p.T5 / p.T6 * dw, 1e-12);
+  p.LSMAX = vs_after;  // the output right after the step is exactly on the limit
+  PssRig r(p);
+  std::vector<double> y, yp;
+  speed_step(r, t1, dw, y, yp);
+  ASSERT_TRUE(r.sys.on_root(r.root(0), +1, t1, y.data(), yp.data()));
+  EXPECT_TRUE(r.sys.root_keeps_consistency(r.root(0)));
+  EXPECT_TRUE(r.sys.root_keeps_consistency(r.root(1)));
+  EXPECT_LT(max_abs_residual(r.sys, t1, y, yp), 1e-12);
+  // The terminal-voltage cut-off (roots 2, 3) sets the output to 0: a jump, not claimed.
+  EXPECT_FALSE(r.sys.root_keeps_consistency(r.root(2)));
+  EXPECT_FALSE(r.sys.root_keeps_consistency(r.root(3)));
 }

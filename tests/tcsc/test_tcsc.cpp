@@ -287,3 +287,54 @@ TEST(TcscPhasor, PersistentDemandAtTheOrderLimitDoesNotChatter) {
   EXPECT_NEAR(at(o, o.alpha, 1.45), 150.0 * M_PI / 180, 1e-4);
   EXPECT_NEAR(o.kb.back(), 1.75, 1e-4);
 }
+
+// Both boost-control clamps restart without the consistency solve
+// (TcscPhasor::root_keeps_consistency): at a consistent point on the limit the two modes agree,
+// for the dkB clamp (its input equals the limit) and for the firing order (the back-calculation
+// term (Tc/Tt)(y_sat - y) is zero where the order equals the limit). A first rig finds the values
+// right after a dkB step; a second puts the limits there; firing each root leaves the residual
+// zero to rounding.
+TEST(TcscPhasor, ClampsEngageWithTheResidualZero) {
+  auto point_after_step = [](Rig& r, std::vector<double>& y, std::vector<double>& yp) {
+    r.sys.initialise(y, yp);
+    engine::Simulator sim(r.sys, {.rtol = 1e-12, .atol = 1e-14});
+    EXPECT_EQ(sim.make_consistent(0.0, y, yp), "");
+    r.dkb->add_step(0.2, 0.2);
+    EXPECT_TRUE(r.sys.on_time_event(0.2, y.data(), yp.data()));
+    EXPECT_EQ(sim.make_consistent(0.2, y, yp), "");
+  };
+  auto first_root = [](const Rig& r) {
+    int i = 0;
+    while (r.sys.components()[r.sys.root_owner(i)].get() != r.tc) ++i;
+    return i;
+  };
+  tcsc::BoostControlParams p;
+  double alpha_free = 0;
+  {
+    Rig a(p);
+    std::vector<double> y, yp;
+    point_after_step(a, y, yp);
+    std::vector<double> g(a.sys.num_roots());
+    a.sys.roots(0.2, y.data(), yp.data(), g.data());
+    // Root [3]: alpha_order_free - alpha_min + band, free.
+    const double a_min = p.alpha_min_deg * M_PI / 180;
+    alpha_free = g[first_root(a) + 3] + a_min - engine::StaticClamp::band(a_min);
+  }
+  p.dkb_max = 0.2;
+  p.alpha_min_deg = alpha_free * 180 / M_PI;
+  ASSERT_LT(p.alpha_min_deg, 180.0 - 5);  // the step advanced the firing by degrees
+  Rig r(p);
+  std::vector<double> y, yp;
+  point_after_step(r, y, yp);
+  ASSERT_EQ(r.tc->control().dkb_mode(), engine::Lim::Free);
+  ASSERT_EQ(r.tc->control().order_mode(), engine::Lim::Free);
+  const double before = r.sys.residual_report(0.2, y.data(), yp.data(), 1).max_abs;
+  ASSERT_LT(before, 1e-12);
+  const int k = first_root(r);
+  ASSERT_TRUE(r.sys.on_root(k, +1, 0.2, y.data(), yp.data()));      // dkB on its upper limit
+  ASSERT_TRUE(r.sys.on_root(k + 3, -1, 0.2, y.data(), yp.data()));  // order on alpha_min
+  EXPECT_EQ(r.tc->control().dkb_mode(), engine::Lim::High);
+  EXPECT_EQ(r.tc->control().order_mode(), engine::Lim::Low);
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(r.sys.root_keeps_consistency(k + i)) << i;
+  EXPECT_LT(r.sys.residual_report(0.2, y.data(), yp.data(), 1).max_abs, 1e-12);
+}
