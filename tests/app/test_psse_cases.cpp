@@ -104,6 +104,18 @@ TEST_P(PsseFaultCase, RunsTo10sAndReturnsToThePreFaultPoint) {
   // The network after clearing is the network before it: what still oscillates oscillates about
   // the pre-fault flows (to 0.5 % of the largest flow).
   EXPECT_LT(off, 0.005 * largest) << GetParam();
+  // Limiter and load low-voltage events declared consistent restart without IDACalcIC, and the
+  // residual check behind each claim holds (on Kundur 4 of its 9 root events fall back, as they
+  // did before these claims: not resolved yet). On NPCC every root event is such an event
+  // (IEEEX1 limits and loads going low).
+  const auto& s = r.result.stats;
+  const std::string name = GetParam();
+  if (name != "kundur_fault.yaml") {
+    EXPECT_EQ(s.consistency_fallbacks, 0) << name;
+  }
+  if (name == "npcc_fault.yaml") {
+    EXPECT_EQ(s.cheap_restarts, s.root_events);
+  }
 }
 
 // Root in (lo, hi) of a polynomial-valued f with a sign change there, by bisection.
