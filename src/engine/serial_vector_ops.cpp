@@ -168,7 +168,37 @@ void compare(double c, N_Vector xv, N_Vector zv) {
 
 // z = sum_i c_i X_i, accumulated as SUNDIALS' unfused fallback does it: scale, then one
 // z += c_i X_i per term (X[0] may be z).
+// The fused form below does the same operations on each element in the same order (c0 x0, then
+// + c_k x_k; the fallback's c = 1 and c = -1 cases are exact products), reading each X once and
+// writing z once instead of once per term: IDA's predictor and interpolation call it with up to
+// six vectors (7 % of the NPCC fault run's instructions unfused). X[k] = z for k > 0 would read
+// the partial sum in the fallback: that case keeps the term-by-term form.
+template <int N>
+void linear_combination_fused(const double* c, N_Vector* X, N_Vector zv) {
+  const sunindextype n = length(zv);
+  const double* x[N];
+  for (int k = 0; k < N; ++k) x[k] = data(X[k]);
+  double* z = data(zv);
+  for (sunindextype i = 0; i < n; ++i) {
+    double t = c[0] * x[0][i];
+    for (int k = 1; k < N; ++k) t += c[k] * x[k][i];
+    z[i] = t;
+  }
+}
+
 int linear_combination(int nvec, double* c, N_Vector* X, N_Vector zv) {
+  bool aliased = false;
+  for (int k = 1; k < nvec; ++k) aliased = aliased || X[k] == zv;
+  if (!aliased) {
+    switch (nvec) {
+      case 2: return linear_combination_fused<2>(c, X, zv), 0;
+      case 3: return linear_combination_fused<3>(c, X, zv), 0;
+      case 4: return linear_combination_fused<4>(c, X, zv), 0;
+      case 5: return linear_combination_fused<5>(c, X, zv), 0;
+      case 6: return linear_combination_fused<6>(c, X, zv), 0;
+      default: break;
+    }
+  }
   scale(c[0], X[0], zv);
   for (int k = 1; k < nvec; ++k) linear_sum(c[k], X[k], 1.0, zv, zv);
   return 0;

@@ -106,6 +106,12 @@ TEST(SerialVectorOps, LinearCombinationAndArraysMatchSundialsFallback) {
       N_VLinearCombination(nvec, c, v.ours.data(), v.ours[z]);
       v.expect_same(z, ("linear combination of " + std::to_string(nvec)).c_str());
     }
+  {  // z one of the later terms: the fallback reads the partial sum there (kept term by term)
+    Vectors v(7);
+    N_VLinearCombination(4, c, v.lib.data(), v.lib[2]);
+    N_VLinearCombination(4, c, v.ours.data(), v.ours[2]);
+    v.expect_same(2, "linear combination into its third term");
+  }
   Vectors v(6);
   N_VLinearSumVectorArray(2, 0.5, v.lib.data(), -1.0, v.lib.data() + 2, v.lib.data() + 4);
   N_VLinearSumVectorArray(2, 0.5, v.ours.data(), -1.0, v.ours.data() + 2, v.ours.data() + 4);
