@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <fstream>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -94,6 +96,16 @@ TEST(CsvStream, NumbersAreWrittenAsPrintfPercentTenG) {
   for (int k = 1; k < 20000; ++k) {
     v.push_back(std::sin(0.37 * k) * std::pow(10.0, k % 41 - 20));
     v.push_back(1.0 / k);
+  }
+  // Random bit patterns (every exponent), and values rounding at the tenth digit.
+  std::uint64_t state = 88172645463325252ull;
+  for (int k = 0; k < 100000; ++k) {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    double x;
+    std::memcpy(&x, &state, sizeof x);
+    v.push_back(x);
+    v.push_back(static_cast<double>(state % 100000000000ull) * 1e-11);
+    v.push_back(std::ldexp(static_cast<double>(state >> 11), -(k % 120)));
   }
   for (double x : v) {
     std::string got;
