@@ -13,6 +13,36 @@
 // way at this load). The rest is per step (KLU solves
 // and refactorisations, residuals, Jacobians): the 100x goal needs fewer or cheaper steps.
 //
+// NPCC fault case, where its time went (callgrind, `tcsim run cases/psse/npcc_fault.yaml`, whole
+// process, instructions; repeatable on the shared machine) and what changed (branch npcc):
+//
+//   |                                   | before  | after   |
+//   |-----------------------------------|---------|---------|
+//   | whole process                     | 4.34 G  | 2.07 G  |
+//   | IDACalcIC                         | 1.94 G  | 0.07 G  |
+//   | IDA steps (IDASolve)              | 1.33 G  | 1.28 G  |
+//   |   KLU solves / refactor+Jacobian  | 0.35 / 0.39 G | 0.35 / 0.37 G |
+//   |   residuals / IDA vector kernels  | 0.23 / 0.35 G | 0.23 / 0.27 G |
+//   | recorder (signals + CSV numbers)  | 0.65 G  | 0.32 G  |
+//   | case loading and import (YAML)    | 0.32 G  | 0.32 G  |
+//   | model build, power flow, init     | 0.02 G  | 0.02 G  |
+//   | steps / Jacobians = factorisations| 2 233 / 308 | 2 233 / 277 |
+//   | IDACalcIC calls (root events 40)  | 14      | 8       |
+//   | BM_ScaleFault/2 CPU, load 5.3     | 0.277 s (36x) | 0.114 s (87x) |
+//   | BM_ScaleFault/2 wall, load 5.3    | 0.486 s (21x) | 0.179 s (56x) |
+//
+// Almost all of IDACalcIC was one failing solve at the fault (a bolted fault at a constant-power
+// load: no solution until the staged recovery relaxes the loads), now a one-pseudo-step first try
+// (simulator.cpp, calc_ic); the loads going low and the other limiter events restart without the
+// solve (40 of 40 root events); CSV numbers through std::to_chars; IDA's linear combinations in
+// one pass. The results are bitwise those before, but for the loads' cheap restarts (1e-6 deg,
+// 5e-5 MW); against the tight run (bench_phasor, BM_NpccFault10s) 1.32e-3 deg / 0.061 MW, as
+// before. summary.json's real-time factor counts Simulator::run with the recording and CSV
+// streaming, not loading (15 % of the process now) nor build and power flow (1 %). The step
+// count is set by accuracy: after 3 s the error test is led by the algebraic currents of the
+// GENCLS machines 71_1 and 68_1 (x'd = 0.02 pu; a current nearly on the imaginary axis), and
+// taking those out of the test saves only 7-12 % of the steps for twice the angle error.
+//
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
 
