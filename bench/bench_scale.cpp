@@ -14,15 +14,16 @@
 // and refactorisations, residuals, Jacobians): the 100x goal needs fewer or cheaper steps.
 //
 // NPCC fault case, where its time went (callgrind, `tcsim run cases/psse/npcc_fault.yaml`, whole
-// process, instructions; repeatable on the shared machine) and what changed (branch npcc):
+// process, instructions; repeatable on the shared machine) and what changed (branch npcc; "~":
+// the IDASolve share of a function IDACalcIC also called, estimated from call counts):
 //
 //   |                                   | before  | after   |
 //   |-----------------------------------|---------|---------|
 //   | whole process                     | 4.34 G  | 2.07 G  |
 //   | IDACalcIC                         | 1.94 G  | 0.07 G  |
 //   | IDA steps (IDASolve)              | 1.33 G  | 1.28 G  |
-//   |   KLU solves / refactor+Jacobian  | 0.35 / 0.39 G | 0.35 / 0.37 G |
-//   |   residuals / IDA vector kernels  | 0.23 / 0.35 G | 0.23 / 0.27 G |
+//   |   KLU solves / refactor+Jacobian  | ~0.35 / 0.39 G | 0.35 / 0.37 G |
+//   |   residuals / IDA vector kernels  | ~0.23 / 0.33 G | 0.23 / 0.26 G |
 //   | recorder (signals + CSV numbers)  | 0.65 G  | 0.32 G  |
 //   | case loading and import (YAML)    | 0.32 G  | 0.32 G  |
 //   | model build, power flow, init     | 0.02 G  | 0.02 G  |
