@@ -47,8 +47,11 @@ class LeadLag : public engine::Block<LeadLag, 5, 4> {
   void roots(double t, const double* y, const double* yp, double* g) const override;
   int root_direction(int i) const override;
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
-  // The static output clamp switches where u = K y2 equals the limit: consistent.
-  bool root_keeps_consistency(int) const override { return true; }
+  // Not declared consistent (Component::root_keeps_consistency), though the clamp's modes agree
+  // at its roots: on the IEEE 12-bus cases the lead-lag's output limit equals the TCSC's dkB
+  // limit, and after a restart without the solve at the output's release (at the limit less the
+  // 1e-12 band, which leaves the TCSC's dkB clamp exactly on its own root) IDA's error test
+  // failed down to h = 8e-10 at t = 1.18 s (cases A, B, C). Not understood yet.
   bool settle_modes(double t, const double* y, const double* yp) override;
 
   // ctrl.<id>.u, .u_unlimited (K y2), .washout (w), .input (v).
