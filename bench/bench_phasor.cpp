@@ -13,6 +13,13 @@
 // controller 0.024 deg / 0.098 MW (its own difference to the tight run is 22 deg / 80 MW, as
 // before the change: that case is that sensitive to the tolerance); NPCC 8.3e-4 deg / 0.045 MW
 // against 1.3e-3 deg / 0.061 MW to the tight run.
+// With the governors, ESST3A, PSS output clamps, phasor TCSC and the loads going low declared
+// consistent too (branch npcc, load average 5): Kundur fault unchanged (0 / 0, 2235 steps, 0.0180
+// deg / 0.0206 MW to the tight run); three-area A 1.1e-3 deg / 8.3e-3 MW from the all-solving
+// run, 3.50e-3 deg / 0.0144 MW from the tight run (before 3.41e-3 / 0.0141), 1772 steps, 280
+// Jacobians (before 1808, 356); with the pole-shift controller 0.093 deg / 0.37 MW from the
+// all-solving run, 39 deg / 111 MW from the tight run (before 27 / 82); NPCC 1.32e-3 deg / 0.061
+// MW from the tight run, as before.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
