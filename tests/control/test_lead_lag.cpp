@@ -306,4 +306,3 @@ TEST(LeadLag, RejectsImproperStagesAndMissingInput) {
     EXPECT_NE(w.find("gen.G9.omega"), std::string::npos) << w;
   }
 }
-
