@@ -72,6 +72,8 @@ std::optional<control::ThirdOrderPlantCase> plant_bench(const io::CaseSpec& spec
   if (c.type != "pole_shift")
     return fail(c.where, "type", "the plant case is a bench for the pole_shift controller");
   if (c.input != "plant.y") return fail(c.where, "input", "must be plant.y in the plant case");
+  if (c.transducer.type == "lag")
+    return fail(c.where, "transducer.type", "the plant bench reads plant.y directly (no lag)");
   if (c.actuator != "plant.u")
     return fail(c.where, "actuator", "must be plant.u in the plant case");
   if (!c.pole_shift)

@@ -12,6 +12,7 @@
 #include "app/generator_builder.hpp"
 #include "control/registry.hpp"
 #include "control/signal_sum.hpp"
+#include "control/transducer.hpp"
 #include "grid/branch_meter.hpp"
 #include "grid/bus_fault.hpp"
 #include "grid/emt_branch_meter.hpp"
@@ -261,7 +262,7 @@ void add_emt_meters(const io::CaseSpec& spec, const grid::Network& net, engine::
   }
 }
 
-void add_controllers(const io::CaseSpec& spec, engine::System& sys) {
+void add_controllers(const io::CaseSpec& spec, model::Formulation form, engine::System& sys) {
   for (const auto& c : spec.controllers) {
     if (c.input.empty() && c.type != "none") bad(c.where, "input", "required: the measured variable, e.g. gen.G1.omega");
     if (c.type == "none") continue;
@@ -269,6 +270,16 @@ void add_controllers(const io::CaseSpec& spec, engine::System& sys) {
     if (const auto terms = input_terms(c); terms.size() > 1) {
       sys.emplace<control::SignalSum>(c.id, terms);
       cs.input = control::SignalSum::output(c.id);
+    }
+    // The same transducer in both formulations (control/transducer_params.hpp: auto is a lag
+    // in EMT only); the controller reads its output.
+    if (c.transducer.type == "lag" || (c.transducer.type == "auto" && form == model::Formulation::Emt)) {
+      try {
+        sys.emplace<control::Transducer>(c.id, c.transducer.T_s, cs.input);
+      } catch (const std::invalid_argument& e) {
+        bad(c.where, "transducer", e.what());
+      }
+      cs.input = control::Transducer::output(c.id);
     }
     std::unique_ptr<engine::Component> comp;
     try {
@@ -400,7 +411,7 @@ Model build_model(const io::CaseSpec& spec) {
       reg.tcscs.insert(tc.id);
     }
     add_emt_meters(spec, m.net, sys);
-    add_controllers(spec, sys);
+    add_controllers(spec, form, sys);
     // The network's disturbances (faults, breakers, load switching) are devices of the EMT
     // network (grid::add_emt_network); the set-point steps are the machines' controls'.
     for (const auto& d : spec.disturbances)
@@ -417,7 +428,7 @@ Model build_model(const io::CaseSpec& spec) {
   add_phasor_network(spec, m, act, points, reg);
   GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, act.vs);
   add_meters(spec, sys, reg);
-  add_controllers(spec, sys);
+  add_controllers(spec, form, sys);
   for (const auto& d : spec.disturbances) add_disturbance(d, spec, m.net, m.pf.v, points, sys, reg, gens);
 
   finalise_with_locations(spec, sys);

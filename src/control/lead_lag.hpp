@@ -14,8 +14,9 @@
 // and only the output clamps — with its modes switched by root events (engine::StaticClamp).
 //
 // Owns ctrl.<id>.xw, .x1, .x2 (states) and ctrl.<id>.u (algebraic output); reads `input_var`.
-// init_rank 3 (after machines, exciters and the network, whose values it measures): captures
-// x_in0 from y; every state is then at zero deviation and u = 0.
+// init_rank 4 (after machines, exciters, the network and its meters, the input sum and the
+// transducer, whose values it measures): captures x_in0 from y; every state is then at zero
+// deviation and u = 0.
 #pragma once
 
 #include <string>
@@ -36,7 +37,7 @@ class LeadLag : public engine::Block<LeadLag, 5, 4> {
   std::string kind() const override { return "ctrl"; }
   void declare(engine::Layout& l) override;
   void connect(const engine::Layout& l) override;
-  int init_rank() const override { return 3; }
+  int init_rank() const override { return 4; }
   void initialise(double t0, double* y, double* yp) override;
 
   template <class S>

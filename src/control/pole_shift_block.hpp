@@ -38,7 +38,7 @@ class PoleShiftBlock : public engine::Component {
   void residual(double t, const double* y, const double* yp, double* F) const override;
   void jacobian(double t, const double* y, const double* yp, double a, double b,
                 double* values) const override;
-  int init_rank() const override { return 3; }
+  int init_rank() const override { return 4; }  // after the meters, input sum and transducer
   void initialise(double t0, double* y, double* yp) override;
 
   double next_event_time(double t) const override;
