@@ -290,8 +290,9 @@ TEST_P(EmtCase, RunsThreeCyclesWithItsThyristorTcscsAndEachController) {
   ASSERT_TRUE(r.result.ok) << r.result.message;
   EXPECT_GT(r.result.stats.root_events, 0);  // the valves switch
   // With a controller the case only has to run: its input, the EMT line meter's instantaneous
-  // power, carries the modules' harmonic ripple, which the 12-bus lead-lag (high-frequency gain
-  // K (T1/T2)^2 = 5) amplifies into dkB swings of 0.2 within 3 cycles; an open finding (note).
+  // power, carries the modules' harmonic ripple, which reaches the controllers through the
+  // default transducer lag, 1/45 at 360 Hz (test_transducer_app.cpp). The 12-bus lead-lag still
+  // swings dkB between its limits: its tuning has an unstable real mode, in phasor mode too.
   if (std::string(ctrl) != "none") continue;
   for (std::size_t j = 0; j < r.ts.names.size(); ++j) {
     double lo = INFINITY, hi = -INFINITY;
@@ -466,11 +467,12 @@ TEST(EmtDisturbances, LoadRejectionAndLoadStep) {
 
 // A controller reading line.L7_8.p in EMT gets the EMT line meter: the instantaneous three-phase
 // power at the from end, the power flow's value (and the line's p_mw signal) in the periodic
-// steady state. Not integrated here: with the meter driving a lead-lag, IDA's error test fails at
-// nearly every step (394 636 steps for 0.02 s, measured with tcsim run): the controller's states
-// rest near 0 with atol 1e-8 while the instantaneous p carries the integration error of the
-// phase currents it sums (rtol x ~12 pu), amplified by input_scale; with gen.G1.omega as input
-// the same controller runs at the normal step count. Left for the engine/controller tolerances.
+// steady state. Integrated with its default transducer lag in test_transducer_app.cpp; read raw
+// (transducer none), IDA's error test fails at nearly every step (394 636 steps for 0.02 s,
+// measured with tcsim run): the controller's states rest near 0 with atol 1e-8 while the
+// instantaneous p carries the integration error of the phase currents it sums (rtol x ~12 pu),
+// amplified by input_scale; with gen.G1.omega as input the same controller runs at the normal
+// step count.
 TEST(EmtDisturbances, LineMeterReadsThePowerFlowInSteadyState) {
   const io::CaseSpec spec = kundur(
       "controllers:\n"
