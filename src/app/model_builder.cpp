@@ -4,9 +4,11 @@
 
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "app/generator_builder.hpp"
@@ -262,7 +264,23 @@ void add_emt_meters(const io::CaseSpec& spec, const grid::Network& net, engine::
   }
 }
 
-void add_controllers(const io::CaseSpec& spec, model::Formulation form, engine::System& sys) {
+// EMT: the fundamental-frequency value (pu) of a controller's input when every term is a line
+// flow "line.<id>.p": the power flow's from-end P, which the EMT network starts at and the
+// meter's instantaneous power averages to in the periodic steady state.
+std::optional<double> emt_line_flow_mean(const control::ControllerSpec& c, const Model& m) {
+  double p = 0;
+  for (const std::string& t : input_terms(c)) {
+    const auto dot1 = t.find('.'), dot2 = t.rfind('.');
+    if (t.rfind("line.", 0) != 0 || dot2 == dot1 || t.substr(dot2) != ".p") return std::nullopt;
+    const std::string id = t.substr(dot1 + 1, dot2 - dot1 - 1);
+    const auto it = std::find_if(m.pf.branches.begin(), m.pf.branches.end(), [&](const auto& b) { return b.id == id; });
+    if (it == m.pf.branches.end()) return std::nullopt;
+    p += it->p_from_mw / m.net.s_base_mva;
+  }
+  return p;
+}
+
+void add_controllers(const io::CaseSpec& spec, const Model& m, model::Formulation form, engine::System& sys) {
   for (const auto& c : spec.controllers) {
     if (c.input.empty() && c.type != "none") bad(c.where, "input", "required: the measured variable, e.g. gen.G1.omega");
     if (c.type == "none") continue;
@@ -275,7 +293,10 @@ void add_controllers(const io::CaseSpec& spec, model::Formulation form, engine::
     // in EMT only); the controller reads its output.
     if (c.transducer.type == "lag" || (c.transducer.type == "auto" && form == model::Formulation::Emt)) {
       try {
-        sys.emplace<control::Transducer>(c.id, c.transducer.T_s, cs.input);
+        auto& tr = sys.emplace<control::Transducer>(c.id, c.transducer.T_s, cs.input);
+        // In EMT it starts at the flow's mean, not at the instantaneous power's ripple at t0.
+        if (form == model::Formulation::Emt)
+          if (const auto p = emt_line_flow_mean(c, m)) tr.start_at(*p);
       } catch (const std::invalid_argument& e) {
         bad(c.where, "transducer", e.what());
       }
@@ -411,7 +432,7 @@ Model build_model(const io::CaseSpec& spec) {
       reg.tcscs.insert(tc.id);
     }
     add_emt_meters(spec, m.net, sys);
-    add_controllers(spec, form, sys);
+    add_controllers(spec, m, form, sys);
     // The network's disturbances (faults, breakers, load switching) are devices of the EMT
     // network (grid::add_emt_network); the set-point steps are the machines' controls'.
     for (const auto& d : spec.disturbances)
@@ -428,7 +449,7 @@ Model build_model(const io::CaseSpec& spec) {
   add_phasor_network(spec, m, act, points, reg);
   GeneratorControls gens = add_generators(spec, m.net, m.pf, sys, act.vs);
   add_meters(spec, sys, reg);
-  add_controllers(spec, form, sys);
+  add_controllers(spec, m, form, sys);
   for (const auto& d : spec.disturbances) add_disturbance(d, spec, m.net, m.pf.v, points, sys, reg, gens);
 
   finalise_with_locations(spec, sys);

@@ -23,8 +23,8 @@ void Transducer::connect(const engine::Layout& l) {
 }
 
 void Transducer::initialise(double, double* y, double* yp) {
-  y[var_[Y]] = y[var_[IN]];
-  yp[var_[Y]] = 0.0;
+  y[var_[Y]] = y_start_.value_or(y[var_[IN]]);
+  yp[var_[Y]] = (y[var_[IN]] - y[var_[Y]]) / T_;
 }
 
 template <class S>

@@ -12,9 +12,10 @@
 // Owns ctrl.<id>.y_meas (differential, in the unit of the input, its tolerance rtol·|y_meas|
 // like the meter's), reads `input_var`. init_rank 3: after the meters (1) and the input sum (2),
 // before the controllers (4); starts at the measured value with zero derivative, so t0 is a
-// steady state of the lag.
+// steady state of the lag (or at the value start_at() gives).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,10 +47,17 @@ class Transducer : public engine::Block<Transducer, 2, 1> {
   void signals(double t, const double* y, const double* yp, double* out) const override;
 
   double time_constant() const { return T_; }
+  // Starts y_meas at y0 instead of the input's value at t0 (y_meas' then follows the lag's
+  // equation): in EMT the fundamental-frequency value of a line flow, the power flow's P, since
+  // the instantaneous power at t0 carries the periodic start's ripple (three-area A: 224.9 MW
+  // per circuit at t0 against a cycle mean of 228.0), which the lag would otherwise start from
+  // and the controller take as its reference.
+  void start_at(double y0) { y_start_ = y0; }
 
  private:
   double T_;
   std::string input_var_;
+  std::optional<double> y_start_;
 };
 
 }  // namespace tcsim::control

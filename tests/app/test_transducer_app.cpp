@@ -194,6 +194,35 @@ TEST(TransducerEmt, TwelveBusLeadLagRippleDropsByTheLagsGain) {
               r[0].result.stats.steps, r[1].result.stats.steps);
 }
 
+// Three-area case A in EMT with its lead-lag on the two 7-9 circuits: the transducer starts at
+// the power flow's sum of the two flows (455.6 MW), not at the instantaneous power at t0 (450.2
+// MW, the periodic start's ripple: each circuit swings 223-233 MW within a cycle around 228), so
+// the controller's input deviation stays within the ripple through the lag, measured 0.31 MW
+// over 0.1 s; started at the instantaneous value it rose to 5.5 MW by 0.1 s (measured) and the
+// controller took the ripple's phase at t0 as its reference.
+TEST(TransducerEmt, ThreeAreaLeadLagStartsAtTheFlowsMean) {
+  io::CaseSpec spec =
+      io::load_case(kSrc + "/cases/three_area/A.yaml",
+                    {"simulation.formulation=emt", "controllers.pod.type=lead_lag"});
+  spec.simulation.t_end = 0.1;
+  spec.record.dt = 2e-4;
+  spec.record.signals = {"ctrl.pod.y_meas", "ctrl.pod.input"};
+  const Trial r = run(spec);
+  ASSERT_TRUE(r.result.ok) << r.result.message;
+  double p_pf = 0;
+  for (const auto& b : r.model.pf.branches)
+    if (b.id == "L7_9a" || b.id == "L7_9b") p_pf += b.p_from_mw;
+  EXPECT_NEAR(test::value_at(r.ts, 0.0, "ctrl.pod.y_meas") * 100, p_pf, 1e-9);
+  const int in = r.ts.column("ctrl.pod.input");
+  double worst = 0;
+  for (const auto& row : r.ts.rows) worst = std::max(worst, std::fabs(row[in]));
+  EXPECT_LT(worst, 0.5);
+  std::printf(
+      "  three-area A, EMT: y_meas(0) = %.2f MW (power flow), |input deviation| <= %.3f MW over "
+      "0.1 s\n",
+      p_pf, worst);
+}
+
 // Phasor mode: auto builds no transducer, so a shipped case's phasor run is what it was; type lag
 // adds ctrl.<id>.y_meas at the power flow's value, and the undisturbed case holds flat.
 TEST(TransducerPhasor, AutoBuildsNoneAndALagStartsAtThePowerFlow) {

@@ -190,6 +190,32 @@ TEST(Transducer, ConstantInputStaysFlatFromAConsistentStart) {
   for (double v : r.y) EXPECT_EQ(v, x0);
 }
 
+// start_at(y0): the lag starts at y0 with the derivative of its equation (a consistent start)
+// and relaxes to the input as x + (y0 − x) e^{−t/T}.
+TEST(Transducer, StartAtAGivenValueRelaxesToTheInput) {
+  const double x = 2.2, y0 = 2.25;
+  engine::System sys;
+  sys.emplace<Source>(x, 0.0, 0.0);
+  auto& tr = sys.emplace<Transducer>("pod", kT, "src.in.x");
+  tr.start_at(y0);
+  sys.finalise();
+  std::vector<double> y, yp;
+  sys.initialise(y, yp);
+  const int iy = sys.layout().find("ctrl.pod.y_meas");
+  EXPECT_EQ(y[iy], y0);
+  EXPECT_NEAR(yp[iy], (x - y0) / kT, 1e-12);
+  EXPECT_LT(sys.residual_report(0, y.data(), yp.data()).max_abs, 1e-15);
+  engine::System sys2;
+  sys2.emplace<Source>(x, 0.0, 0.0);
+  sys2.emplace<Transducer>("pod", kT, "src.in.x").start_at(y0);
+  const Trace r = simulate(sys2, "ctrl.pod.y_meas", 0.2, 1e-3);
+  ASSERT_TRUE(r.res.ok) << r.res.message;
+  double err = 0;
+  for (size_t k = 0; k < r.t.size(); ++k)
+    err = std::max(err, std::fabs(r.y[k] - (x + (y0 - x) * std::exp(-r.t[k] / kT))));
+  EXPECT_LT(err, 1e-9);
+}
+
 TEST(Transducer, JacobianIsExactAndTheResidualDoesNotAllocate) {
   engine::System sys;
   sys.emplace<Source>(1.1, 0.2, 50.0);
