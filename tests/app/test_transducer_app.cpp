@@ -99,8 +99,8 @@ double harmonic(const io::TimeSeries& ts, const std::string& name, int c, int h,
 }  // namespace
 
 // With the default transducer (auto: the 0.02 s lag in EMT) the lead-lag on the instantaneous tie
-// power costs no steps: 2 cycles take what the case takes without a controller (measured 3 361
-// against 3 401), the transducer starts at the power flow's 400.32 MW and everything holds flat.
+// power costs no steps: 2 cycles take what the case takes without a controller (measured 3 261
+// against 3 189), the transducer starts at the power flow's 400.32 MW and everything holds flat.
 // Reading the raw instantaneous power (type none) IDA's error test fails at nearly every step:
 // measured 42 134 steps for 2 ms (394 641 for 20 ms), about 200 times the rate.
 TEST(TransducerEmt, KundurLeadLagOnTheTieFlowRunsAtTheStepCountOfNoController) {
