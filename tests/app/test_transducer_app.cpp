@@ -207,6 +207,10 @@ TEST(TransducerEmt, ThreeAreaLeadLagStartsAtTheFlowsMean) {
   spec.simulation.t_end = 0.1;
   spec.record.dt = 2e-4;
   spec.record.signals = {"ctrl.pod.y_meas", "ctrl.pod.input"};
+  // The undamped network: with the case's damping resistors (simulation.emt.damping_r_over_x)
+  // the network's own start-up transient moves the two circuits' flow by up to 0.59 MW in the
+  // first 0.1 s (0.31 MW without), which is not the transducer's start.
+  spec.simulation.emt.damping_r_over_x = 0;
   const Trial r = run(spec);
   ASSERT_TRUE(r.result.ok) << r.result.message;
   double p_pf = 0;
