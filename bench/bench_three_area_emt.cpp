@@ -1,13 +1,18 @@
 // Issue 9's speed target: three-area case A in the EMT formulation, 20 s, with both
 // thyristor-level TCSC modules (tcsc::add_emt_tcsc) and each damping controller (arg 0 none,
-// 1 lead_lag, 2 pole_shift), at the case's tolerances (rtol 1e-6, atol 1e-8), through the CLI's
-// own path (app::simulate_case, solver_options). Goal: real time on one core, 5x stretch.
+// 1 lead_lag, 2 pole_shift), at the case's EMT settings (cases/three_area/network.yaml), through
+// the CLI's own path (app::simulate_case, solver_options). Goal: real time on one core, 5x stretch.
 // Counters: real-time factor (simulated / wall seconds), IDA steps and steps per 60 Hz cycle,
 // root events (valve firings and current zeros, DFT banks, limiters), restarts, Jacobians, and
 // the wall time per restart. Recording at 0.01 s, so that the output does not count.
 // Measured Dec 2026 on the 2-core machine: arg 2 (pole_shift), 20 s in 83.0 s wall, idle
 // machine (load 0.2): 0.24x real time, 3.81 M steps (3,178 per cycle), 32 root events per cycle,
-// 27,043 restarts, 363 k Jacobians. The goal is not met (session note: why, what next).
+// 27,043 restarts, 363 k Jacobians. After the damping resistors and EMT tolerance of the case
+// file (simulation.emt: damping_r_over_x 300, rtol 1e-5), speculative cheap restarts in EMT and
+// the declared valve events (load ~1, the host's speed varying by a third between runs):
+//   none 32.7 s 0.61x, lead_lag 30.5 s 0.66x, pole_shift 35.9 s 0.56x (29.0 s, 0.69x, in an
+//   earlier run); 980 k steps (817-820 per cycle), 31-32 root events per cycle, 26 k restarts,
+//   260 k Jacobians, 1.2-1.4 ms wall per restart. The goal (1x, 5x stretch) is not met.
 #include <benchmark/benchmark.h>
 
 #include <string>
