@@ -446,7 +446,7 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
   } spec;
   auto restart = [&](double te, double h_smooth, bool claims_consistent,
                      const std::vector<int>* owners, bool allow_cheap = true) -> bool {
-    bool relaxed = false;
+    bool relaxed = false, relaxed_kept = false;
     m.store(y_event, yp_event);
     double t_next = std::min({t_end, m.sys.next_event_time(te), t0 + (k_rec)*dt});
     if (t_next <= te) t_next = te + 1e-3;
@@ -485,6 +485,20 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
         m.sys.relax_for_consistency(te, y_event.data(), yp_event.data());
         m.init_ida(te);
         err = m.calc_ic(te, t_next);
+      }
+      // Second stage: the relaxed point was found, but the modes its solution settled to (a load
+      // back at constant power above Vth + hysteresis) have none. Relax again and keep that
+      // point, its other modes as settled; the components leave the relaxed mode at the next
+      // restart where their normal mode has a solution (Kundur PSS/E case, bolted faults at
+      // buses 5 and 9: a load at 0.725 / 0.815 pu in the relaxed solution, none at constant P).
+      if (!err.empty() && relaxed && pass > 0 && !relaxed_kept) {
+        relaxed_kept = true;
+        m.load(y_event, yp_event);
+        if (m.sys.relax_for_consistency(te, y_event.data(), yp_event.data())) {
+          m.init_ida(te);
+          err = m.calc_ic(te, t_next);
+          if (err.empty()) return true;
+        }
       }
       if (!err.empty()) {
         res.ok = false;

@@ -27,9 +27,9 @@ struct CaseRun {
   std::size_t variables = 0;
 };
 
-CaseRun run_case(const std::string& file) {
+CaseRun run_case(const std::string& file, const std::vector<std::string>& overrides = {}) {
   CaseRun r;
-  r.spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/psse/" + file);
+  r.spec = io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/psse/" + file, overrides);
   auto m = app::build_model(r.spec);
   r.variables = m.system->size();
   app::Recorder rec(*m.system, {"gen.*.delta_deg", "line.*.p_mw"});  // every line's flow
@@ -115,6 +115,28 @@ TEST_P(PsseFaultCase, RunsTo10sAndReturnsToThePreFaultPoint) {
   }
   if (name == "npcc_fault.yaml") {
     EXPECT_EQ(s.cheap_restarts, s.root_events);
+  }
+}
+
+// The Kundur case's bolted fault moved to bus 5 (G1's high-voltage bus) and bus 9 (a load bus):
+// at the fault the constant-power loads have no solution, the staged recovery solves with them
+// at constant impedance, and there a load sits above Vth + hysteresis (0.725 and 0.815 pu),
+// where its own characteristic again has none; the second stage keeps the loads relaxed until
+// the clearing (simulator.cpp, restart). The runs return to the pre-fault point like bus 8's.
+TEST(PsseKundur, BoltedFaultsNextToTheLoadBusesRunAndReturn) {
+  for (const char* bus : {"5", "9"}) {
+    const CaseRun r = run_case("kundur_fault.yaml", {std::string("disturbances.fault_8.bus=") + bus});
+    ASSERT_TRUE(r.result.ok) << "bus " << bus << ": " << r.result.message;
+    EXPECT_NEAR(r.ts.t.back(), 10.0, 1e-9);
+    double windows[4];
+    for (int k = 0; k < 4; ++k)
+      windows[k] = relative_swing(r.ts, "delta_deg", 2.0 + 2 * k, 4.0 + 2 * k);
+    const auto [off, largest] = flow_return(r.ts, 8.0, 10.0);
+    std::printf("kundur, fault at bus %s: %ld steps; relative angle swing %.3g, %.3g, %.3g, %.3g "
+                "deg; flows off the pre-fault ones by at most %.3g MW\n",
+                bus, r.result.stats.steps, windows[0], windows[1], windows[2], windows[3], off);
+    for (int k = 1; k < 4; ++k) EXPECT_LT(windows[k], windows[k - 1]) << bus << " window " << k;
+    EXPECT_LT(off, 0.005 * largest) << bus;
   }
 }
 
