@@ -138,6 +138,12 @@ engine::SolverOptions solver_options(const io::CaseSpec& spec) {
   opt.max_step = sim.max_step;
   opt.max_num_steps = sim.max_num_steps;
   opt.max_order = static_cast<int>(sim.max_order);
+  // IDA's growth limit of 2 where the phasor cases were measured; 10 (CVODE's) in EMT, whose
+  // step starts small at 31 valve restarts per cycle: three-area A, 3 s through the fault, 11 %
+  // fewer steps, 4.4e-4 deg / 0.032 MW from the rtol 1e-7 run (2.7e-4 deg / 0.018 MW with 2).
+  // In phasor it saved 8-10 % of the steps on Kundur and three-area A but doubled their
+  // distance from the tight run (three-area A 0.0023 -> 0.0045 deg), so it stays IDA's there.
+  opt.max_step_growth = sim.max_step_growth > 0 ? sim.max_step_growth : emt ? 10.0 : 2.0;
   opt.record_dt = spec.record.dt;
   return opt;
 }

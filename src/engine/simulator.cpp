@@ -183,6 +183,7 @@ struct Simulator::Impl {
       check(IDASetJacFn(mem, jac_fn), "IDASetJacFn");
       if (opt.max_step > 0) check(IDASetMaxStep(mem, opt.max_step), "IDASetMaxStep");
       check(IDASetMaxOrd(mem, opt.max_order), "IDASetMaxOrd");
+      check(IDASetEtaMax(mem, opt.max_step_growth), "IDASetEtaMax");
       check(IDASetMaxNumSteps(mem, opt.max_num_steps), "IDASetMaxNumSteps");
       // A switching event can move the network solution far (a line trip that islands an area):
       // give the consistent-initialisation Newton more room than IDA's defaults (10/4/5).

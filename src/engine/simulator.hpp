@@ -28,6 +28,9 @@ struct SolverOptions {
   // line-charging modes (kHz, 0.06 % damped) do sit in the instability lobes of BDF3 and BDF4,
   // a lower maximum takes more steps, not fewer (docs/design.md, "EMT step size").
   int max_order = 5;
+  // Largest factor by which IDA may grow its step from one step to the next (IDASetEtaMax;
+  // IDA's default 2, CVODE's 10). Larger lets the step recover faster after each restart.
+  double max_step_growth = 2.0;
   // Root events their components declare consistent restart without IDACalcIC (simulator.cpp,
   // "Cheap restarts"); false: every restart solves, to compare against.
   bool cheap_restarts = true;

@@ -267,6 +267,8 @@ struct SimulationSpec {
   double max_step = 0.0;  // s, 0 = solver's choice
   long max_num_steps = 100000;
   long max_order = 5;  // highest BDF order (engine::SolverOptions::max_order)
+  // Step growth limit (engine::SolverOptions::max_step_growth); 0: by formulation, see below.
+  double max_step_growth = 0.0;
   long seed = 1;
   grid::EmtNetworkParams emt;  // the three-phase network, formulation emt only
   SourceLoc where;
@@ -279,6 +281,7 @@ struct SimulationSpec {
     v.num("max_step", max_step, {.def = 0.0, .min = 0, .doc = "largest solver step, s (0 = unlimited)"});
     v.integer("max_num_steps", max_num_steps, {.def = 100000, .min = 1, .doc = "most IDA internal steps between two outputs (record instants, events) before the run stops with IDA_TOO_MUCH_WORK"});
     v.integer("max_order", max_order, {.def = 5, .min = 1, .max = 5, .doc = "highest BDF order IDA may use; 5 (IDA's) takes the fewest steps on the phasor and the EMT cases (measured, docs/design.md)"});
+    v.num("max_step_growth", max_step_growth, {.def = 0.0, .min = 0, .max = 100, .doc = "largest factor IDA may grow its step by from one step to the next; 0: by formulation, 2 (IDA's default) in phasor, 10 in emt, where every valve event restarts IDA from a small order-1 step (docs/design.md, \"EMT step size\")"});
     v.integer("seed", seed, {.def = 1, .min = 0, .doc = "seed of every random source in the case"});
     v.sub("emt", emt, {.doc = "EMT options (formulation emt): pi sections per line, stray conductance, damping resistors, delta clock, EMT tolerances"});
   }
