@@ -12,7 +12,9 @@
 // the declared valve events (load ~1, the host's speed varying by a third between runs):
 //   none 32.7 s 0.61x, lead_lag 30.5 s 0.66x, pole_shift 35.9 s 0.56x (29.0 s, 0.69x, in an
 //   earlier run); 980 k steps (817-820 per cycle), 31-32 root events per cycle, 26 k restarts,
-//   260 k Jacobians, 1.2-1.4 ms wall per restart. The goal (1x, 5x stretch) is not met.
+//   260 k Jacobians, 1.2-1.4 ms wall per restart. With EMT's step growth limit 10
+//   (simulation.max_step_growth): pole_shift 30.4 s, 0.66x (load 1.9), 877 k steps (730 per
+//   cycle), 185 k Jacobians, 1.17 ms per restart. The goal (1x, 5x stretch) is not met.
 #include <benchmark/benchmark.h>
 
 #include <string>
