@@ -457,6 +457,12 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       res.message = iso;
       return false;
     }
+    // The consistent initialisation again from the pre-event point (after relaxing), full budget.
+    auto solve_from_event = [&] {
+      m.load(y_event, yp_event);
+      m.init_ida(te);
+      return m.calc_ic(te, t_next);
+    };
     for (int pass = 0; pass < m.opt.max_mode_iterations; ++pass) {
       m.init_ida(te);
       Impl::AfterEvent after{false, false};
@@ -482,10 +488,8 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       // starts from the pre-event point, as the first try at pass 0 did.
       if (!err.empty() && !relaxed) {
         relaxed = true;
-        m.load(y_event, yp_event);
         m.sys.relax_for_consistency(te, y_event.data(), yp_event.data());
-        m.init_ida(te);
-        err = m.calc_ic(te, t_next);
+        err = solve_from_event();
       }
       // Second stage: the relaxed point was found, but the modes its solution settled to (a load
       // back at constant power above Vth + hysteresis) have none. Relax again and keep that
@@ -494,10 +498,8 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       // buses 5 and 9: a load at 0.725 / 0.815 pu in the relaxed solution, none at constant P).
       if (!err.empty() && relaxed && pass > 0 && !relaxed_kept) {
         relaxed_kept = true;
-        m.load(y_event, yp_event);
         if (m.sys.relax_for_consistency(te, y_event.data(), yp_event.data())) {
-          m.init_ida(te);
-          err = m.calc_ic(te, t_next);
+          err = solve_from_event();
           if (err.empty()) return true;
         }
       }

@@ -27,6 +27,7 @@
 #include "app/case_run.hpp"
 #include "app/model_builder.hpp"
 #include "app/recorder.hpp"
+#include "case_trial.hpp"
 #include "cli_helpers.hpp"
 #include "engine/simulator.hpp"
 #include "grid/emt_fault.hpp"
@@ -55,26 +56,8 @@ io::CaseSpec kundur(const std::string& extra, const std::vector<std::string>& ov
   return io::load_case_text(text, "emt_probe.yaml", overrides);
 }
 
-struct EmtRunResult {
-  io::TimeSeries ts;
-  engine::RunResult result;
-  double wall_s = 0;
-  app::Model model;
-};
-
-// Builds and integrates the case to t_end, keeping the model (its components' switching
-// instants) and the recorded signals.
-EmtRunResult run(const io::CaseSpec& spec) {
-  EmtRunResult r;
-  r.model = app::build_model(spec);
-  app::Recorder rec(*r.model.system, spec.record.signals);
-  engine::Simulator sim(*r.model.system, app::solver_options(spec));
-  const auto t0 = std::chrono::steady_clock::now();
-  r.result = sim.run(0.0, spec.simulation.t_end, r.model.y0, r.model.yp0, rec.observer());
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.ts = rec.series();
-  return r;
-}
+using EmtRunResult = test::CaseTrial;
+EmtRunResult run(const io::CaseSpec& spec) { return test::run_trial(spec); }
 
 // Signal j of `ts` at the recorded instants of `grid` (the last row at or before each instant:
 // both runs record on the same record.dt grid, an event instant twice).

@@ -25,6 +25,7 @@
 #include "app/case_run.hpp"
 #include "app/model_builder.hpp"
 #include "app/recorder.hpp"
+#include "case_trial.hpp"
 #include "cli_helpers.hpp"
 #include "engine/simulator.hpp"
 #include "flat_run.hpp"
@@ -38,21 +39,8 @@ namespace {
 
 const std::string kSrc = TCSIM_SOURCE_DIR;
 
-struct Trial {
-  io::TimeSeries ts;
-  engine::RunResult result;
-  app::Model model;
-};
-
-Trial run(const io::CaseSpec& spec) {
-  Trial r;
-  r.model = app::build_model(spec);
-  app::Recorder rec(*r.model.system, spec.record.signals);
-  engine::Simulator sim(*r.model.system, app::solver_options(spec));
-  r.result = sim.run(0.0, spec.simulation.t_end, r.model.y0, r.model.yp0, rec.observer());
-  r.ts = rec.series();
-  return r;
-}
+using Trial = test::CaseTrial;
+Trial run(const io::CaseSpec& spec) { return test::run_trial(spec); }
 
 // Kundur two-area with ST1A, constant-impedance loads (the EMT load model) and a lead-lag on the
 // 7-8 tie flow driving G1's exciter (the controller of test_emt_formulation.cpp's line meter test).
