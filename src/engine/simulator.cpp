@@ -346,7 +346,17 @@ struct Simulator::Impl {
     if (IDAGetLastStep(mem, &h_last) != IDA_SUCCESS || IDAGetErrWeights(mem, work) != IDA_SUCCESS)
       return 0;
     std::vector<double> w(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + sys.size());
-    if (IDAGetDky(mem, t, 2, work) != IDA_SUCCESS) return 0;  // order 1: no y'' to go by
+    // At order 1 there is no y'' to go by. Within the first steps after a restart, though, the
+    // step IDA took is the one chosen here for the restart, and it passed the error test: it is
+    // the step to restart with again. That is the case when a second root falls within the first
+    // step after a restart (the two identical TCSCs of the three-area system fire within a
+    // nanosecond of each other): IDA's own first-step heuristic gave 3e-11 s there, then twenty
+    // doubling steps with a Jacobian at nearly each. Later at order 1 (a solution with y'' = 0),
+    // the step says nothing about the new mode, and IDA's heuristic starts it.
+    if (IDAGetDky(mem, t, 2, work) != IDA_SUCCESS) {
+      long steps = 0;
+      return IDAGetNumSteps(mem, &steps) == IDA_SUCCESS && steps <= 2 ? std::fabs(h_last) : 0.0;
+    }
     const double* d2 = N_VGetArrayPointer(work);
     double sum = 0;
     for (int i = 0; i < sys.size(); ++i) sum += (d2[i] * w[i]) * (d2[i] * w[i]);

@@ -55,7 +55,7 @@ void TcscEmtBoost::roots(double t, const double* y, const double*, double* g) co
   g[BoostControl::kRoots] = std::sin(circuit_.omega() * t + y[var_[PHASE]]);
 }
 
-bool TcscEmtBoost::on_root(int i, int direction, double, double* y, double*) {
+bool TcscEmtBoost::on_root(int i, int direction, double, double* y, double* yp) {
   if (i < BoostControl::kRoots) return ctl_.on_root(i, direction);
   // Half-cycle boundary: bank this half's integrals, and with the previous half form the
   // one-cycle fundamentals.
@@ -70,8 +70,15 @@ bool TcscEmtBoost::on_root(int i, int direction, double, double* y, double*) {
     half_v_prev_ = hv;
     half_i_prev_ = hi;
   }
-  // The reset is a jump of differential states with y' unchanged; the new measurement changes
-  // the held kb_m's equation. Either way the solver restarts here.
+  // The reset is a jump of differential states with y' unchanged. The new measurement changes
+  // the held kb_m's equation; kb_m, the order alpha (both algebraic) and the integrator's
+  // derivative jump with it and are written here, so the point stays consistent
+  // (root_keeps_consistency): Tc xi' - e is linear in xi', and its residual at xi' = 0 gives xi'.
+  // A new order beyond a limit leaves the clamp to settle_modes, whose pass solves.
+  y[var_[KBM]] = kb_held_;
+  const double e = ctl_.error(dkb_at(y), kb_held_), xi = y[var_[XI]];
+  y[var_[ALPHA]] = ctl_.alpha_order(e, xi);
+  yp[var_[XI]] = -ctl_.integrator_residual(e, xi, 0.0) / ctl_.params().Tc;
   return true;
 }
 

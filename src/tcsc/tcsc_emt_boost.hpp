@@ -52,6 +52,9 @@ class TcscEmtBoost : public engine::Block<TcscEmtBoost, 11, 7> {
     return i < BoostControl::kRoots ? ctl_.root_direction(i) : 0;
   }
   bool on_root(int i, int direction, double t, double* y, double* yp) override;
+  // Every root keeps the point consistent: the clamps switch where their modes agree, and the
+  // half-cycle bank writes the jumps it causes (on_root).
+  bool root_keeps_consistency(int) const override { return true; }
   bool settle_modes(double t, const double* y, const double* yp) override;
 
   void signal_names(std::vector<std::string>& names) const override;

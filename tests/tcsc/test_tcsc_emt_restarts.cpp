@@ -101,3 +101,20 @@ TEST(TcscEmtRestarts, EveryValveEventRestartsWithoutTheSolve) {
   // ... and the boost is the closed form's, as with the solve (test_tcsc_emt.cpp: 0.5 %).
   EXPECT_NEAR(r.kb / 1.75, 1.0, 5e-3);
 }
+
+TEST(TcscEmtRestarts, TheBoostMeasurementBanksWithoutTheSolve) {
+  // Every half cycle the boost control banks its DFT integrals and a new measurement changes
+  // kb_m, the firing order and the PI's derivative, which on_root writes
+  // (TcscEmtBoost::root_keeps_consistency). Through a dkB step, closed loop: no bank falls back
+  // to the solve, and the only solves are the step's (a timed event) and the clamp settles.
+  tcsc::EmtBoostBenchOptions o;
+  o.dkb_step = 0.1;
+  o.t_end = 1.0;
+  o.record_dt = 0.01;
+  const auto r = tcsc::run_emt_boost_bench(kPaper, tcsc::BoostControlParams{}, o);
+  const auto& s = r.stats;
+  EXPECT_GE(s.root_events, 4 * 60 - 2);  // two banks and four valve events per cycle at least
+  EXPECT_EQ(s.consistency_fallbacks, 0);
+  EXPECT_LE(s.consistency_solves, 2);
+  EXPECT_GE(s.cheap_restarts, s.root_events - 2) << s.root_events << " " << s.consistency_solves;
+}
