@@ -255,10 +255,17 @@ simulation:
   # through the fault) rtol 1e-5 stays within 8e-4 deg and 0.036 MW of rtol 1e-7 (docs/design.md,
   # "EMT step size"); 1e-4 (0.011 deg, 0.33 MW) puts up to 1e-3 pu of integration noise on the
   # 12-bus machines' terminal voltages. atol stays 1e-8: the terminals are nodes without
-  # capacitance, whose voltages carry 0.1 atol / stray_g_pu (emt_bus.cpp). Remove both for the
-  # undamped network at the phasor tolerances.
+  # capacitance, whose voltages carry 0.1 atol / stray_g_pu (emt_bus.cpp). RC snubbers
+  # R_s = 300 X (corner 10 f0) across every line section double the lines' damping above 600 Hz
+  # at 1 % of R_s's loss at the fundamental: 14 % fewer steps, the start within 0.05 deg and
+  # 0.3 MW and the fault's first 3 s within 0.06 deg, 0.94 MW and 0.0034 in kB of the run
+  # without; stronger snubbers (R_s <= 100 X) change the TCSC's response to the fault (its kB
+  # measured inductive after the clearing, then a 148-180 deg limit cycle), so they are not used
+  # (docs/design.md, "Line snubbers"). Remove the three for the undamped network at the phasor
+  # tolerances.
   emt:
     damping_r_over_x: 300
+    snubber_r_over_x: 300
     rtol: 1.0e-5
 
 record:

@@ -341,11 +341,13 @@ struct Simulator::Impl {
   }
 
   // Before the event's re-initialisation (IDA's history still describes the solution up to t).
+  std::vector<double> w_buf;  // the error weights, kept between events
   double first_order_step(double t) {
     double h_last = 0;
     if (IDAGetLastStep(mem, &h_last) != IDA_SUCCESS || IDAGetErrWeights(mem, work) != IDA_SUCCESS)
       return 0;
-    std::vector<double> w(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + sys.size());
+    w_buf.assign(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + sys.size());
+    const std::vector<double>& w = w_buf;
     // At order 1 there is no y'' to go by. Within the first steps after a restart, though, the
     // step IDA took is the one chosen here for the restart, and it passed the error test: it is
     // the step to restart with again. That is the case when a second root falls within the first
@@ -461,7 +463,10 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
     m.store(y_event, yp_event);
     double t_next = std::min({t_end, m.sys.next_event_time(te), t0 + (k_rec)*dt});
     if (t_next <= te) t_next = te + 1e-3;
-    if (std::string iso = m.empty_equations(te); !iso.empty()) {
+    // An event whose every mode change is declared consistent (a valve, a limiter) leaves every
+    // equation in place; the check evaluates a whole Jacobian, which at the three-area EMT case's
+    // 1 300 valve events per second was a fifth as many Jacobians again as IDA's own.
+    if (std::string iso = claims_consistent ? std::string() : m.empty_equations(te); !iso.empty()) {
       res.ok = false;
       res.t_reached = te;
       res.message = iso;

@@ -43,6 +43,14 @@ void EmtLine::declare(engine::Layout& l) {
                                 engine::VarType::Differential));
   for (int k = 1; k < n; ++k)
     node_[k] = declare_phases(l, fmt::format("n{}.v", k), engine::VarType::Differential);
+  // The snubber's capacitor voltage u reaches the network only through R_s = k_s X / n, k_s
+  // times more weakly than the section's drop drives its series current through X / n: its
+  // absolute tolerance is k_s times the nodes' (at theirs it took 5 % more steps).
+  snub_.clear();
+  if (data_.has_snubber())
+    for (int k = 0; k < n; ++k)
+      snub_.push_back(declare_phases(l, k == 0 ? std::string("u") : fmt::format("s{}.u", k + 1),
+                                     engine::VarType::Differential, data_.snubber_r_over_x));
 }
 
 void EmtLine::connect(const engine::Layout& l) {
@@ -73,6 +81,19 @@ void EmtLine::connect(const engine::Layout& l) {
         add(a, a, g), add(a, b, -g), add(b, a, -g), add(b, b, g);
         damping_terms_[k][p] = {first, first + 1, first + 2, first + 3};
       }
+  snubber_terms_.assign(n, {});
+  if (data_.has_snubber()) {
+    const double gs = data_.snubber_g(), tau = snubber_tau();
+    for (int k = 0; k < n; ++k)
+      for (int p = 0; p < 3; ++p) {
+        const int a = node_[k][p], b = node_[k + 1][p], u = snub_[k][p];
+        const int first = static_cast<int>(terms_.size());
+        add(a, a, gs), add(a, b, -gs), add(a, u, -gs);
+        add(b, a, -gs), add(b, b, gs), add(b, u, gs);
+        add(u, a, -1.0), add(u, b, 1.0), add(u, u, 1.0, tau);
+        for (int j = 0; j < 9; ++j) snubber_terms_[k][p][j] = first + j;
+      }
+  }
   if (data_.b1 > 0 || data_.b0 > 0)
     for (int k = 0; k <= n; ++k) add3(node_[k], node_[k], zero, (k == 0 || k == n) ? c_half_ : cap);
   closed_terms_ = terms_;
@@ -137,6 +158,12 @@ void EmtLine::apply_row(int end, int p) {
   if (data_.damping_g() > 0)
     for (int k : damping_terms_[end_section(end)][p])
       terms_[k].g = open ? 0.0 : closed_terms_[k].g;
+  // An open snubber carries no current and keeps its charge: only tau u' is left of its row.
+  if (data_.has_snubber())
+    for (int j = 0; j < 9; ++j) {
+      const int k = snubber_terms_[end_section(end)][p][j];
+      terms_[k].g = open ? 0.0 : closed_terms_[k].g;
+    }
 }
 
 void EmtLine::open_phase(int end, int p, double t, double* y, double* yp) {
@@ -156,7 +183,7 @@ Eigen::Matrix2cd EmtLine::abcd(const EmtLineData& d) {
   for (int k = 0; k < n; ++k) {
     cplx z = d.z1 / static_cast<double>(n);
     if (k == n / 2) z += cplx{0.0, -d.series_cap_x_pu};
-    if (d.damping_g() > 0) z = 1.0 / (1.0 / z + d.damping_g());
+    if (d.damping_g() > 0 || d.has_snubber()) z = 1.0 / (1.0 / z + d.damping_y());
     sec << 1.0 + z * y / 2.0, z, y * (1.0 + z * y / 4.0), 1.0 + z * y / 2.0;
     m = m * sec;
   }
@@ -173,9 +200,10 @@ void EmtLine::initialise(double t0, double* y, double* yp) {
   const int n = data_.sections;
   std::vector<cplx> z(n, data_.z1 / static_cast<double>(n)), v(n + 1);
   z[cap_section()] += cplx{0.0, -data_.series_cap_x_pu};
-  // The nodes see each section's series branch in parallel with its damping resistor.
+  // The nodes see each section's series branch in parallel with its damping resistor and
+  // snubber.
   std::vector<cplx> zn(n);
-  for (int k = 0; k < n; ++k) zn[k] = 1.0 / (1.0 / z[k] + data_.damping_g());
+  for (int k = 0; k < n; ++k) zn[k] = 1.0 / (1.0 / z[k] + data_.damping_y());
   const cplx ysh{0.0, data_.b1 / n};
   v[0] = v_from0_;
   v[n] = v_to0_;
@@ -208,6 +236,14 @@ void EmtLine::initialise(double t0, double* y, double* yp) {
       y[node_[k][p]] = instantaneous(v[k], omega_, t0, p);
       yp[node_[k][p]] = instantaneous_dot(v[k], omega_, t0, p);
     }
+  // The snubber's capacitor voltage: the section's drop through the lag 1 / (1 + j omega0 tau).
+  for (int k = 0; k < static_cast<int>(snub_.size()); ++k) {
+    const cplx u = (v[k] - v[k + 1]) / cplx{1.0, omega_ * snubber_tau()};
+    for (int p = 0; p < 3; ++p) {
+      y[snub_[k][p]] = instantaneous(u, omega_, t0, p);
+      yp[snub_[k][p]] = instantaneous_dot(u, omega_, t0, p);
+    }
+  }
 }
 
 double EmtLine::end_current(int p, bool to_end, const double* y, const double* yp) const {
@@ -216,9 +252,17 @@ double EmtLine::end_current(int p, bool to_end, const double* y, const double* y
   double i = to_end ? -y[i_[n - 1][p]] : y[i_[0][p]];
   for (int j = 0; j < 3; ++j) i += c_half_(p, j) * yp[v[j]];
   // The damping resistor's current (zero while its section's breaker is open).
+  const Phases& inner = node_[to_end ? n - 1 : 1];
   if (data_.damping_g() > 0) {
     const Term& t = terms_[damping_terms_[to_end ? n - 1 : 0][p][to_end ? 3 : 0]];
-    i += t.g * (y[v[p]] - y[node_[to_end ? n - 1 : 1][p]]);
+    i += t.g * (y[v[p]] - y[inner[p]]);
+  }
+  // The snubber's (zero while open): (v_end - v_inner - u) / R_s, u signed from node k to k+1.
+  if (data_.has_snubber()) {
+    const int sec = to_end ? n - 1 : 0;
+    const Term& t = terms_[snubber_terms_[sec][p][to_end ? 4 : 0]];
+    const double u = y[snub_[sec][p]];
+    i += t.g * (y[v[p]] - y[inner[p]] + (to_end ? u : -u));
   }
   return i;
 }

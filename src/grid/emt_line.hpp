@@ -41,6 +41,13 @@
 // It opens with its section's breaker (it is on the line side of it). abcd() includes it, so the
 // power flow of the EMT network has it and the start is exact.
 //
+// RC snubber (option, EmtLineData::snubber_r_over_x): per section and phase, a resistor R_s in
+// series with a capacitor C_s across the series branch, the capacitor voltage u its own state,
+// tau = R_s C_s = 1 / (snubber_corner_pu omega_0):
+//   tau u' = (v_k - v_k+1) - u          (the snubber's current is i_s = (v_k - v_k+1 - u) / R_s)
+//   F[node k] += i_s, F[node k+1] -= i_s
+// An open breaker disconnects it (i_s = 0, u holds: tau u' = 0); abcd() includes it.
+//
 // Zero-sequence data: the case's r0/x0/b0 if given, else the defaults of io::LineSpec (X0 = 3 X1,
 // R0 = 3 R1, B0 = 0.6 B1). A line without charging (B1 = 0) is one series R-L section.
 #pragma once
@@ -67,6 +74,21 @@ struct EmtLineData {
   // Its conductance per phase, pu: 1 / R_p of one section.
   double damping_g() const {
     return damping_r_over_x > 0 ? sections / (damping_r_over_x * z1.imag()) : 0.0;
+  }
+  // RC snubber (0: none) across each section's series branch, every phase: R_s =
+  // snubber_r_over_x X1 / n in series with C_s, whose corner 1 / (R_s C_s) is snubber_corner_pu
+  // times the fundamental (emt_network_params.hpp explains why and what it costs).
+  double snubber_r_over_x = 0, snubber_corner_pu = 10;
+  bool has_snubber() const { return snubber_r_over_x > 0; }
+  // 1 / R_s of one section, pu.
+  double snubber_g() const {
+    return has_snubber() ? sections / (snubber_r_over_x * z1.imag()) : 0.0;
+  }
+  // Admittance per phase of the damping in parallel with one section's series branch at the
+  // fundamental: g_p + (1 / R_s) j x / (1 + j x), x = f0 / f_corner.
+  std::complex<double> damping_y() const {
+    const std::complex<double> jx{0.0, has_snubber() ? 1.0 / snubber_corner_pu : 0.0};
+    return damping_g() + snubber_g() * jx / (1.0 + jx);
   }
 };
 
@@ -129,6 +151,11 @@ class EmtLine : public EmtLinear {
   std::vector<Term> closed_terms_;  // the terms with every phase closed
   // Indices in terms_ of the damping conductance's four terms, per section and phase.
   std::vector<std::array<std::array<int, 4>, 3>> damping_terms_;
+  // The snubbers: capacitor voltages per section, and per section and phase the indices in
+  // terms_ of the six node terms and of the u row's two node terms and its own term.
+  std::vector<Phases> snub_;
+  std::vector<std::array<std::array<int, 9>, 3>> snubber_terms_;
+  double snubber_tau() const { return 1.0 / (data_.snubber_corner_pu * omega_); }
   int end_section(int end) const { return end == 0 ? 0 : data_.sections - 1; }
   void open_phase(int end, int p, double t, double* y, double* yp);
   // Terms of phase p's series-current row at end e: open while that end (or, for one section,

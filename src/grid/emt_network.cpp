@@ -61,6 +61,8 @@ EmtLineData with_sections(EmtLineData d, const EmtNetworkParams& params) {
           : std::max(1, static_cast<int>(std::ceil(EmtLine::electrical_length(d) / theta_max)));
   if (!charged) d.b1 = d.b0 = 0;  // a line with no charging in one sequence: series R-L only
   d.damping_r_over_x = params.damping_r_over_x;
+  d.snubber_r_over_x = params.snubber_r_over_x;
+  d.snubber_corner_pu = params.snubber_corner_pu;
   return d;
 }
 

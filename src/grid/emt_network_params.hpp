@@ -35,6 +35,21 @@ struct EmtNetworkParams {
   // reactive power), at f it damps a mode through that branch with Q = damping_r_over_x f0 / f.
   // The power flow of emt_equivalent_network includes it.
   double damping_r_over_x = 0;
+  // RC snubbers across the line sections (0: none): R_s = snubber_r_over_x X in series with a
+  // capacitor C_s across each pi section's series branch, per phase, the corner 1 / (R_s C_s) at
+  // snubber_corner_pu times the fundamental. Why: the modes that set EMT's step are the line
+  // chains' (lines at R_p = 30 X took a quarter fewer steps on three-area A than at 300 X, the
+  // transformers' R_p made no difference), but a resistor that damps them that much loses 1/30
+  // of the lines' reactive power at the fundamental. Above the corner the snubber is the
+  // resistor R_s; below it the capacitor blocks it, so at the fundamental it loses
+  // x^2 / (1 + x^2) of what R_s alone would (x = 1 / snubber_corner_pu: 1 % at the default
+  // corner 10) and adds x / (1 + x^2) / snubber_r_over_x to the branch's susceptance in parallel
+  // (it lengthens the line's reactance by that fraction, 0.33 % at 30 and corner 10). The
+  // RC damping network across an inductance is the EMT programs' classical remedy for
+  // the spurious ringing of lumped line models (Dommel, EMTP Theory Book, 1986, §2; Macias,
+  // Gomez Exposito & Bachiller Soler, IEEE Trans. Power Delivery 20(2), 2005). The power flow of
+  // emt_equivalent_network includes it (EmtLine::abcd).
+  double snubber_r_over_x = 0, snubber_corner_pu = 10;
   // IDA's tolerances for an EMT run (0: simulation.rtol / atol). A case written for both
   // formulations keeps its phasor tolerances and gives EMT its own: the waveforms ring after
   // every valve event and a tolerance that suits the 0-5 Hz swings costs EMT steps it needs not
@@ -80,6 +95,19 @@ struct EmtNetworkParams {
               .doc = "damping resistor R_p = damping_r_over_x X in parallel with every line "
                      "section and transformer leakage (0: none); a loss of 1/damping_r_over_x of "
                      "the branch's reactive power at the fundamental"});
+    v.num("snubber_r_over_x", snubber_r_over_x,
+          Num{.def = 0.0,
+              .min = 0,
+              .max = 1e6,
+              .doc = "RC snubber across every line section: R_s = snubber_r_over_x X in series with "
+                     "C_s (0: none); damps the line chains' kHz ringing like a resistor R_s, at the "
+                     "fundamental it loses x^2/(1+x^2) of R_s's loss, x = 1/snubber_corner_pu"});
+    v.num("snubber_corner_pu", snubber_corner_pu,
+          Num{.def = 10.0,
+              .min = 1,
+              .max = 1e3,
+              .doc = "corner frequency 1/(R_s C_s) of the line snubbers, in multiples of the "
+                     "fundamental"});
     v.num("rtol", rtol,
           Num{.def = 0.0, .min = 0, .max = 1e-1, .doc = "IDA relative tolerance in EMT (0: simulation.rtol)"});
     v.num("atol", atol,

@@ -21,7 +21,11 @@ SrfPll::SrfPll(std::string id, const PllParams& p, double omega0,
 }
 
 void SrfPll::declare(engine::Layout& l) {
-  declare_own(l, {{"phi", engine::VarType::Differential}, {"x", engine::VarType::Differential}});
+  declare_own(l, {{"phi", engine::VarType::Differential}});
+  // x (rad/s) moves phi through the loop, whose time constant is 1 / omega_n: an error dx puts
+  // about dx / omega_n on the phase, so x's absolute tolerance is omega_n times phi's. At phi's
+  // (atol 1e-8: 1e-6 rad/s on x at 20 Hz) x's error test was a fifth of three-area A's in EMT.
+  var_[X] = eq_[X] = l.add(name() + ".x", engine::VarType::Differential, 2 * M_PI * p_.fn_hz);
 }
 
 void SrfPll::connect(const engine::Layout& l) {

@@ -1,9 +1,12 @@
 #include "tcsc/tcsc_emt_branch.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Sparse>
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include "engine/instant.hpp"
 #include "model/terminal.hpp"
@@ -273,12 +276,16 @@ std::string make_emt_start_consistent(engine::System& sys, double t0, std::vecto
   const std::vector<double> id = sys.id_vector();
   std::vector<double> jy(nnz), jyp(nnz), f(n);
   using Sparse = Eigen::SparseMatrix<double>;
+  // Converged at 1e-12, or where the iteration stops gaining below 1e-9: the rounding floor of
+  // rows that carry kV and kA (the 12-bus start with line snubbers stalls at 1.1e-12).
+  double last = std::numeric_limits<double>::infinity();
   for (int it = 0; it < 20; ++it) {
     std::fill(f.begin(), f.end(), 0.0);
     sys.residual(t0, y.data(), yp.data(), f.data());
     double worst = 0;
     for (double v : f) worst = std::max(worst, std::fabs(v));
-    if (worst < 1e-12) return {};
+    if (worst < 1e-12 || (worst < 1e-9 && worst > 0.5 * last)) return {};
+    last = worst;
     std::fill(jy.begin(), jy.end(), 0.0);
     std::fill(jyp.begin(), jyp.end(), 0.0);
     sys.jacobian(t0, y.data(), yp.data(), 1.0, 0.0, jy.data());
@@ -297,7 +304,8 @@ std::string make_emt_start_consistent(engine::System& sys, double t0, std::vecto
     const Eigen::VectorXd dz = lu.solve(-Eigen::Map<const Eigen::VectorXd>(f.data(), n));
     for (int c = 0; c < n; ++c) (id[c] > 0.5 ? yp[c] : y[c]) += dz[c];
   }
-  return "the start's Newton iteration did not converge in 20 steps";
+  return fmt::format("the start's Newton iteration did not converge in 20 steps (max |F| = {:.3e})",
+                     last);
 }
 
 }  // namespace tcsim::tcsc

@@ -8,6 +8,7 @@
 // its limits throughout.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -43,9 +44,20 @@ TEST(ThreeAreaEmt, CaseARunsThroughTheFault) {
       std::printf("  %s: kB %.4f before the fault (reference %.4f), %.4f at 1.5 s\n", m, pre, ref,
                   end);
       EXPECT_NEAR(pre, ref, 0.01) << ctrl << " " << m;
-      // Recovering, not latched (a latched module reads kB <= 1, inductive or capacitor only).
-      EXPECT_GT(end, 1.5) << ctrl << " " << m;
-      EXPECT_LT(end, 2.3) << ctrl << " " << m;
+      // Recovering, not latched (a latched module reads kB <= 1, inductive or capacitor only):
+      // from 0.1 s after the clearing the boost stays within the range the controller can ask
+      // for, kB_ref + [dkb_min, dkb_max] = [1.25, 2.25], give or take the PI's transient. Not a
+      // tighter bound: the pole-shift controller's first post-fault decisions (dkB at +-0.5 or
+      // near 0 every 0.1 s) change with any detail of the model (the line snubbers flipped its
+      // choice at 1.4 s from +0.005 to -0.495, and kB at 1.5 s from 1.65 to 1.35).
+      double lo = 1e9, hi = -1e9;
+      const int k = ts.column(kb);
+      for (std::size_t r = 0; r < ts.rows.size(); ++r)
+        if (ts.t[r] >= 1.2 - 1e-9) lo = std::min(lo, ts.rows[r][k]), hi = std::max(hi, ts.rows[r][k]);
+      std::printf("  %s: kB in [%.4f, %.4f] over 1.2-1.5 s\n", m, lo, hi);
+      EXPECT_GT(lo, 1.25 - 0.1) << ctrl << " " << m;
+      EXPECT_LT(hi, 2.25 + 0.1) << ctrl << " " << m;
+      EXPECT_GT(end, 1.25 - 0.1) << ctrl << " " << m;
       const int a = ts.column(alpha);
       for (const auto& row : ts.rows) {
         EXPECT_GE(row[a], 148.0 - 1e-9) << ctrl << " " << m;
