@@ -60,6 +60,10 @@ struct Simulator::Impl {
         if (sys.row_idx()[k] == c) in_pattern[k] = 1;
     if (A) use_compiled_matrix_zero(A);
     LS = SUNLinSol_KLU(y, A, ctx);
+    // AMD rather than SUNDIALS' default COLAMD: the DAE's pattern is nearly symmetric (networks,
+    // machine-network couplings), AMD's home ground. Three-area A in EMT: L + U 2 822 against
+    // 3 082 entries, 5.4 % fewer instructions; NPCC phasor 2 %; results move by rounding only.
+    if (LS) SUNLinSol_KLUSetOrdering(LS, 0);
     // SUNLinSolInitialize_KLU, which IDA calls after every IDAReInit, discards KLU's symbolic
     // analysis (ordering) and numeric factors, so every restart paid a fresh COLAMD + factor.
     // The pattern only changes where jac_fn says so (SUNLinSol_KLUReInit), so initialisation
