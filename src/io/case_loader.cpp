@@ -12,6 +12,7 @@
 #include "io/psse_dyr.hpp"
 #include "io/suggest.hpp"
 #include "io/yaml_reader.hpp"
+#include "io/yaml_text_writer.hpp"
 #include "io/yaml_writer.hpp"
 
 namespace tcsim::io {
@@ -319,11 +320,12 @@ std::string resolved_text(const CaseSpec& spec, const std::vector<std::string>& 
   };
   std::string head = "# tcsim resolved case: " + one_line(spec.source_file) + "\n";
   for (const auto& o : overrides) head += "# --set " + one_line(o) + "\n";
+  // The text YAML::Emitter gave through io::Writer, written directly (yaml_text_writer.hpp).
   CaseSpec copy = spec;
-  YAML::Emitter out;
-  Writer w(out);
-  w.write_struct(copy);
-  return head + out.c_str() + "\n";
+  std::string out = std::move(head);
+  out.reserve(out.size() + (std::size_t(64) << 10));
+  TextWriter(out).write_struct(copy);
+  return out + "\n";
 }
 
 CaseSpec finish(YNode root, const std::string& name, const std::vector<std::string>& overrides, Diagnostics& diag,
