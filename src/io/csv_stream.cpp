@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -21,11 +24,110 @@ void CsvStream::append_header(std::string& out, const std::vector<std::string>& 
   out += '\n';
 }
 
-// %.10g through std::to_chars (general format, precision 10: printf's %.10g by the standard, the
-// same text fmt's "{:.10g}" gave): a fifth of the instructions of fmt's precision path, which was
-// 15 % of the NPCC fault run's instructions (303 signals x 1 083 rows).
+namespace {
+
+__extension__ typedef unsigned __int128 u128;  // GCC's and Clang's; -Wpedantic knows no 128 bits
+
+// %.10g of a value in [1e-10, 1e10) with integer arithmetic: the value is m 2^e exactly (m < 2^53),
+// so its ten significant digits are q = m 10^p / 2^-e (p = 9 - decimal exponent, at most 19:
+// m 10^p < 2^117) rounded half to even on the exact remainder, as printf rounds. Returns the end
+// of the text, or nullptr outside that range (zero, denormals, non-finite, |v| >= 1e10).
+// std::to_chars' precision path cost ~700 instructions a number, 11 % of the NPCC fault run.
+char* percent_10g(double v, char* out) {
+  const double a = std::fabs(v);
+  if (!(a >= 1e-10 && a < 1e10)) return nullptr;
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  const std::uint64_t m = (bits & ((std::uint64_t(1) << 52) - 1)) | (std::uint64_t(1) << 52);
+  const int shift = 1075 - biased;  // v = m 2^-shift, 19 <= shift <= 87 in this range
+  static constexpr std::uint64_t kPow10[20] = {1ull,
+                                               10ull,
+                                               100ull,
+                                               1000ull,
+                                               10000ull,
+                                               100000ull,
+                                               1000000ull,
+                                               10000000ull,
+                                               100000000ull,
+                                               1000000000ull,
+                                               10000000000ull,
+                                               100000000000ull,
+                                               1000000000000ull,
+                                               10000000000000ull,
+                                               100000000000000ull,
+                                               1000000000000000ull,
+                                               10000000000000000ull,
+                                               100000000000000000ull,
+                                               1000000000000000000ull,
+                                               10000000000000000000ull};
+  constexpr std::uint64_t kLow = 1000000000ull, kHigh = 10000000000ull;
+  // Decimal exponent from the binary one (floor(e2 log10 2)), corrected by at most one.
+  int k = ((biased - 1023) * 78913) >> 18;
+  std::uint64_t q = 0;
+  for (int tries = 0;; ++tries) {
+    const int p = 9 - k;
+    if (p < 0 || p > 19 || tries > 3) return nullptr;
+    const u128 n = static_cast<u128>(m) * kPow10[p];
+    const u128 whole = n >> shift;
+    if (whole >= kHigh) {
+      ++k;
+      continue;
+    }
+    if (whole < kLow) {
+      --k;
+      continue;
+    }
+    q = static_cast<std::uint64_t>(whole);
+    const u128 rem = n - (whole << shift), half = static_cast<u128>(1) << (shift - 1);
+    if (rem > half || (rem == half && (q & 1))) ++q;
+    if (q == kHigh) {  // rounded up to the next power of ten
+      if (k == 9) return nullptr;  // 1e+10: exponent form
+      q = kLow, ++k;
+    }
+    break;
+  }
+  char digits[10];
+  for (int i = 9; i >= 0; --i) digits[i] = static_cast<char>('0' + q % 10), q /= 10;
+  int last = 9;  // %g drops the fraction's trailing zeros
+  while (last > 0 && digits[last] == '0') --last;
+  char* o = out;
+  if (v < 0) *o++ = '-';
+  if (k >= 0) {  // fixed, k + 1 digits before the point (k <= 9)
+    for (int i = 0; i <= k; ++i) *o++ = digits[i];
+    if (last > k) {
+      *o++ = '.';
+      for (int i = k + 1; i <= last; ++i) *o++ = digits[i];
+    }
+  } else if (k >= -4) {  // fixed, 0.000ddd
+    *o++ = '0';
+    *o++ = '.';
+    for (int i = -1; i > k; --i) *o++ = '0';
+    for (int i = 0; i <= last; ++i) *o++ = digits[i];
+  } else {  // d.ddde-XX, -10 <= k <= -5
+    *o++ = digits[0];
+    if (last > 0) {
+      *o++ = '.';
+      for (int i = 1; i <= last; ++i) *o++ = digits[i];
+    }
+    *o++ = 'e';
+    *o++ = '-';
+    *o++ = static_cast<char>('0' + (-k) / 10);
+    *o++ = static_cast<char>('0' + (-k) % 10);
+  }
+  return o;
+}
+
+}  // namespace
+
+// printf's %.10g: the integer path above where it applies, std::to_chars (general format,
+// precision 10: printf's %.10g by the standard, the text fmt's "{:.10g}" gave) elsewhere.
 void CsvStream::append_number(std::string& out, double v) {
   char buf[32];
+  if (const char* end = percent_10g(v, buf)) {
+    out.append(buf, static_cast<std::size_t>(end - buf));
+    return;
+  }
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
   out.append(buf, r.ptr);
 }

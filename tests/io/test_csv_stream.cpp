@@ -92,7 +92,12 @@ TEST(CsvStream, NumbersAreWrittenAsPrintfPercentTenG) {
   std::vector<double> v = {0.0,     -0.0,    1.0,    -1.0,   0.1,     1e-5,   1e-4,    123456789.0,
                            1234567890.0, 12345678901.0, 9.9999999995, 9.99999999949, 0.5e-300,
                            4.9e-324, 1.7976931348623157e308, -2.5e-7, 100.0, 1e10, 1e16,
-                           INFINITY, -INFINITY, NAN};
+                           INFINITY, -INFINITY, NAN,
+                           // exact ties in the eleventh digit (printf rounds them half to even)
+                           1234567890.5, 1234567891.5, -9999999999.5, 123456789.25, 123456789.75,
+                           0.1234567890625, 9.5367431640625e-7, 1e-10, 9.99999999999e-11,
+                           9999999999.4, 9999999999.6};
+  for (int k = 0; k < 2000; ++k) v.push_back(std::ldexp(static_cast<double>(2 * k + 1), -(k % 40)) + 1e9 * (k % 3));
   for (int k = 1; k < 20000; ++k) {
     v.push_back(std::sin(0.37 * k) * std::pow(10.0, k % 41 - 20));
     v.push_back(1.0 / k);
