@@ -63,7 +63,12 @@ char* percent_10g(double v, char* out) {
                                                10000000000000000000ull};
   constexpr std::uint64_t kLow = 1000000000ull, kHigh = 10000000000ull;
   // Decimal exponent from the binary one (floor(e2 log10 2)), corrected by at most one.
+  // 10^j for j = -10..10 as doubles (exact for j >= 0): the estimate is then rarely off.
+  static constexpr double kPow10d[21] = {1e-10, 1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4,
+                                         1e-3,  1e-2, 1e-1, 1e0,  1e1,  1e2,  1e3,
+                                         1e4,   1e5,  1e6,  1e7,  1e8,  1e9,  1e10};
   int k = ((biased - 1023) * 78913) >> 18;
+  if (k < 10 && a >= kPow10d[k + 11]) ++k;
   std::uint64_t q = 0;
   for (int tries = 0;; ++tries) {
     const int p = 9 - k;
@@ -87,8 +92,19 @@ char* percent_10g(double v, char* out) {
     }
     break;
   }
+  static constexpr char kPairs[] =
+      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+      "8081828384858687888990919293949596979899";
   char digits[10];
-  for (int i = 9; i >= 0; --i) digits[i] = static_cast<char>('0' + q % 10), q /= 10;
+  auto five = [&](std::uint32_t x, char* d) {  // x < 100000, in 32-bit arithmetic
+    const std::uint32_t hi = x / 1000, rest = x % 1000, mid = rest / 10;
+    d[0] = kPairs[2 * hi], d[1] = kPairs[2 * hi + 1];
+    d[2] = kPairs[2 * mid], d[3] = kPairs[2 * mid + 1];
+    d[4] = static_cast<char>('0' + rest % 10);
+  };
+  five(static_cast<std::uint32_t>(q / 100000), digits);
+  five(static_cast<std::uint32_t>(q % 100000), digits + 5);
   int last = 9;  // %g drops the fraction's trailing zeros
   while (last > 0 && digits[last] == '0') --last;
   char* o = out;
