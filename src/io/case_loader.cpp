@@ -71,7 +71,11 @@ class Merger {
 
   YNode document(const std::string& text, const std::string& path) {
     const std::size_t before = diag_.count();
-    YNode root = parse_yaml(text, path, diag_);
+    return tree(parse_yaml(text, path, diag_), path, before);
+  }
+
+  // A parsed document: its `extends:` bases merged under it.
+  YNode tree(YNode root, const std::string& path, std::size_t before) {
     if (root.is_null()) {
       if (diag_.count() == before) diag_.error(file_loc(path), "the document is empty");
       return {};
@@ -177,7 +181,10 @@ class Merger {
     try {
       ImportedNetwork net = import_psse(raw, dyrs);
       warnings.insert(warnings.end(), net.warnings.begin(), net.warnings.end());
-      return document(write_case_yaml(net), raw + " (imported)");
+      // The tree of the text `tcsim import` would write, built with it (not parsed back).
+      ImportedCase c = imported_case(net, raw + " (imported)");
+      if (c.tree.is_null()) return document(c.text, raw + " (imported)");
+      return tree(std::move(c.tree), raw + " (imported)", diag_.count());
     } catch (const InputError& e) {
       for (const auto& m : e.messages()) diag_.message(m);
     }

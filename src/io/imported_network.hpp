@@ -9,6 +9,7 @@
 
 #include "io/case_spec.hpp"
 #include "io/input_error.hpp"
+#include "io/yaml_tree.hpp"
 
 namespace tcsim::io {
 
@@ -51,5 +52,16 @@ struct ImportErrors {
 // with its non-default keys (a bus's v_kv always), followed by its source comment; the records not
 // written are listed in comments at the end.
 std::string write_case_yaml(const ImportedNetwork& net);
+
+// That text with the tree parse_yaml(text, file) gives for it (kinds, scalars, quoting, lines
+// and columns), built as the text is written: an in-memory import (`extends: [FILE.raw]`) need
+// not parse its own output (yaml-cpp's parse was 7 % of the NPCC fault run). The tree is Null
+// where the text holds what it would not reproduce (control or non-ASCII bytes in a text, a
+// line break in a comment) or passes the parser's limits: parse `text` then.
+struct ImportedCase {
+  std::string text;
+  YNode tree;
+};
+ImportedCase imported_case(const ImportedNetwork& net, const std::string& file);
 
 }  // namespace tcsim::io
