@@ -189,6 +189,7 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
   if (spec.plant) return simulate_plant(spec, case_path);
   CaseRun run;
   Model model;
+  const auto setup_start = Clock::now();
   if ((run.code = build_checked_model(spec, case_path, model, run.errors)) != kOk) return run;
   engine::System& sys = *model.system;
 
@@ -222,6 +223,7 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
   if (progress) obs.progress = progress;
 
   const auto start = Clock::now();
+  run.setup_wall_s = std::chrono::duration<double>(start - setup_start).count();
   run.result = sim.run(0.0, sim_spec.t_end, model.y0, model.yp0, obs);
   run.wall_s = seconds_since(start);
   run.integrated = true;
@@ -256,6 +258,7 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       "  \"t_reached\": {:.9g},\n"
       "  \"wall_s\": {:.6f},\n"
       "  \"real_time_factor\": {:.6g},\n"
+      "  \"setup_wall_s\": {:.6f},\n"
       "  \"steps\": {},\n"
       "  \"residual_evals\": {},\n"
       "  \"jacobian_evals\": {},\n"
@@ -269,7 +272,8 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       "  \"message\": {}\n"
       "}}\n",
       r.ok ? "ok" : "failed", json_string(spec.name), spec.simulation.formulation,
-      spec.simulation.t_end, simulated, wall_s, wall_s > 0 ? simulated / wall_s : 0.0, s.steps,
+      spec.simulation.t_end, simulated, wall_s, wall_s > 0 ? simulated / wall_s : 0.0,
+      run.setup_wall_s, s.steps,
       s.residual_evals, s.jacobian_evals, s.nonlinear_iters, s.error_test_fails,
       s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits, s.consistency_solves,
       s.cheap_restarts, s.consistency_fallbacks, run.series.names.size(),

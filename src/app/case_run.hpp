@@ -22,7 +22,10 @@ struct CaseRun {
                                     // when streamed)
   long rows = 0;                    // rows recorded
   bool streamed = false;            // the rows went to the stream file, not into `series`
-  double wall_s = 0;                // integration wall time
+  double wall_s = 0;                // integration wall time (Simulator::run: the steps, the
+                                    // recording and the CSV streaming)
+  double setup_wall_s = 0;          // before it: model build, power flow, initialisation, and
+                                    // the case's loading where the caller timed it (run_job)
   bool plant = false;               // a discrete plant bench (paper II-C), not a network
   bool integrated = false;  // the integration ran (its results are worth keeping even if it failed)
 };

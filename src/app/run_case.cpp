@@ -249,8 +249,10 @@ int prony_job(const PronyJob& j) {
 }
 
 int run_job(const JobOptions& o) {
+  const auto load_start = Clock::now();
   auto spec = load(o);
   if (!spec) return kBadInput;
+  const double load_s = std::chrono::duration<double>(Clock::now() - load_start).count();
   CaseRun run;
   const std::string out = o.out_dir.empty() ? default_out_dir(*spec, o.case_path) : o.out_dir;
   {
@@ -259,6 +261,7 @@ int run_job(const JobOptions& o) {
     run = simulate_case(*spec, o.case_path, [&](double t) { progress.update(t); },
                         (fs::path(out) / "timeseries.csv").string());
   }
+  run.setup_wall_s += load_s;
   // Nothing to write when the case could not be built; a failed integration keeps its results.
   if (!run.integrated) {
     print_errors(run.errors);
@@ -281,10 +284,11 @@ int run_job(const JobOptions& o) {
                  run.rows, run.wall_s, out);
     else
       fmt::print(
-          "{}: {} formulation, t_end = {} s, {} steps, wall {:.3f} s, {:.1f}x real time -> {}\n",
+          "{}: {} formulation, t_end = {} s, {} steps, wall {:.3f} s, {:.1f}x real time "
+          "(before it: {:.3f} s loading and setup) -> {}\n",
           spec->name.empty() ? o.case_path : spec->name, spec->simulation.formulation,
           spec->simulation.t_end, run.result.stats.steps, run.wall_s,
-          run.wall_s > 0 ? run.result.t_reached / run.wall_s : 0.0, out);
+          run.wall_s > 0 ? run.result.t_reached / run.wall_s : 0.0, run.setup_wall_s, out);
   }
   return kOk;
 }
