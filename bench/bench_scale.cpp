@@ -49,9 +49,11 @@
 
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <string>
 
 #include "analysis/modal.hpp"
+#include "app/case_run.hpp"
 #include "app/model_builder.hpp"
 #include "engine/simulator.hpp"
 #include "io/case_loader.hpp"
@@ -124,6 +126,42 @@ BENCHMARK(BM_ScaleFaultSolvingRestarts)
     ->DenseRange(0, 3)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// The whole of `tcsim run CASE` but the process start, in process: loading (the RAW and DYR
+// import included), build, power flow, initialisation, the integration with its recording
+// streamed to timeseries.csv, then summary.json and case.resolved.yaml written. BM_ScaleFault
+// times the integration alone, without the recording.
+void BM_ScaleRun(benchmark::State& state) {
+  const std::string path =
+      std::string(TCSIM_SOURCE_DIR) + "/cases/psse/" + kCases[static_cast<int>(state.range(0))];
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "tcsim_bench_scale_run").string();
+  double wall = 0, cpu = 0, setup = 0, integration = 0, t_end = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    const io::CaseSpec spec = io::load_case(path);
+    const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const app::CaseRun run = app::simulate_case(spec, path, {}, dir + "/timeseries.csv");
+    app::write_case_run(spec, run, dir);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    if (run.code != 0) state.SkipWithError("the case did not run");
+    state.SetLabel(spec.name);
+    setup += load_s + run.setup_wall_s;
+    integration += run.wall_s;
+    t_end = spec.simulation.t_end;
+  }
+  const double iters = static_cast<double>(state.iterations());
+  state.counters["run_s"] = wall / iters;
+  state.counters["run_cpu_s"] = cpu / iters;
+  state.counters["real_time_factor"] = t_end * iters / wall;
+  state.counters["real_time_factor_cpu"] = t_end * iters / cpu;
+  state.counters["setup_s"] = setup / iters;              // loading, build, power flow, init
+  state.counters["integration_s"] = integration / iters;  // summary.json's wall_s
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_ScaleRun)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_ScaleEig(benchmark::State& state) {
   const io::CaseSpec spec = scale_case(static_cast<int>(state.range(0)));

@@ -134,27 +134,33 @@ char* percent_10g(double v, char* out) {
   return o;
 }
 
-}  // namespace
-
 // printf's %.10g: the integer path above where it applies, std::to_chars (general format,
-// precision 10: printf's %.10g by the standard, the text fmt's "{:.10g}" gave) elsewhere.
-void CsvStream::append_number(std::string& out, double v) {
-  char buf[32];
-  if (const char* end = percent_10g(v, buf)) {
-    out.append(buf, static_cast<std::size_t>(end - buf));
-    return;
-  }
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-  out.append(buf, r.ptr);
+// precision 10: printf's %.10g by the standard, the text fmt's "{:.10g}" gave) elsewhere. At
+// most 17 characters ("-1.234567891e-308"); `o` has room for 32.
+char* put_number(char* o, double v) {
+  if (char* end = percent_10g(v, o)) return end;
+  return std::to_chars(o, o + 32, v, std::chars_format::general, 10).ptr;
 }
 
+}  // namespace
+
+void CsvStream::append_number(std::string& out, double v) {
+  char buf[32];
+  out.append(buf, static_cast<std::size_t>(put_number(buf, v) - buf));
+}
+
+// Written in place: one resize for the row instead of an append per number.
 void CsvStream::append_row(std::string& out, double t, const double* values, std::size_t n) {
-  append_number(out, t);
+  const std::size_t at = out.size();
+  out.resize(at + 18 * (n + 1) + 32);  // a number and its separator take at most 18
+  char* const begin = out.data() + at;
+  char* o = put_number(begin, t);
   for (std::size_t j = 0; j < n; ++j) {
-    out += ',';
-    append_number(out, values[j]);
+    *o++ = ',';
+    o = put_number(o, values[j]);
   }
-  out += '\n';
+  *o++ = '\n';
+  out.resize(at + static_cast<std::size_t>(o - begin));
 }
 
 CsvStream::CsvStream(std::string path, const std::vector<std::string>& names)

@@ -119,4 +119,13 @@ TEST(CsvStream, NumbersAreWrittenAsPrintfPercentTenG) {
     std::snprintf(want, sizeof want, "%.10g", x);
     EXPECT_EQ(got, std::string(want)) << "value " << x;
   }
+  // A row, written in place, is the same numbers joined.
+  std::string row, want = "";
+  CsvStream::append_row(row, v[0], v.data() + 1, v.size() - 1);
+  for (double x : v) {
+    char one[64];
+    std::snprintf(one, sizeof one, "%.10g", x);
+    want += (want.empty() ? "" : ",") + std::string(one);
+  }
+  EXPECT_TRUE(row == want + "\n");
 }
