@@ -44,6 +44,45 @@
 // GENCLS machines 71_1 and 68_1 (x'd = 0.02 pu; a current nearly on the imaginary axis), and
 // taking those out of the test saves only 7-12 % of the steps for twice the angle error.
 //
+// Outside the integration (branch npcc2, from main b0e86be; callgrind of `tcsim run
+// cases/psse/npcc_fault.yaml`, whole process, instructions): the in-memory import's case text
+// was parsed back by yaml-cpp and the resolved case written through YAML::Emitter; now the
+// import builds its tree with its text (io::imported_case) and io::TextWriter writes the same
+// resolved text directly. CSV numbers: %.10g by integer arithmetic, rows written in place.
+// Files and results are byte for byte those before (CSV and case.resolved.yaml of npcc_fault,
+// kundur_fault and three-area A; the four systems' `tcsim import` output).
+//
+//   |                                           | main b0e86be | npcc2   |
+//   |-------------------------------------------|--------------|---------|
+//   | whole process                             | 2 058 M      | 1 616 M |
+//   | case loading (RAW + DYR import, YAML)     | 316 M        | 45 M    |
+//   |   yaml-cpp parse of the imported text     | 137 M        | 0       |
+//   |   resolved case text                      | 142 M        | 3.5 M   |
+//   |   RAW + DYR import / its tree built       | 20 M / -     | 20 / 9 M |
+//   | build, power flow, initialisation         | 16 M         | 16 M    |
+//   | integration (Simulator::run, summary's wall_s) | 1 714 M | 1 543 M |
+//   |   IDA steps (IDASolve)                    | 1 263 M      | 1 263 M |
+//   |     KLU solves / refactorisations         | 352 / 165 M  | same    |
+//   |     residuals / Jacobians / roots         | 242 / 172 / 54 M | same |
+//   |     IDA vector kernels (ours)             | 287 M        | same    |
+//   |   restarts: IDACalcIC / empty-row check   | 74 / 27 M    | same    |
+//   |   recording: signals / CSV numbers        | 61 / 260 M   | 61 / 88 M |
+//   | dynamic loader                            | 7 M          | 7 M     |
+//   | steps / Jacobians / IDACalcIC calls       | 2 220 / 269 / 8 | same |
+//   | `perf stat` task-clock, 10 runs, load 2.5 | 196 ms       | 175 ms  |
+//   | `tcsim validate` (load + build + check)   | 52 ms        | 34 ms   |
+//
+// At load 2.5-3.0 (23:30): BM_ScaleRun/2 (the whole run in process) 0.147 s wall = 68x real
+// time, of it 0.011 s setup and 0.134 s integration with recording; BM_ScaleFault/2 (the
+// integration without recording) 0.134 s wall, 0.108 s CPU (74x, CPU 93x); BM_ScaleEig/2
+// 0.25 s CPU (0.054 linearise + 0.195 eigen-solution). The process itself adds its start:
+// 13-17 ms task-clock for a bare `tcsim` (25 shared libraries; empty programs linked with Open
+// MPI's two libraries take 8.5 ms more than without), so `tcsim run` is ~55-60x real time and
+// the integration alone ~75x: the 100x goal needs the integration a third faster (KLU, IDA and
+// the models' residuals and Jacobians are 80 % of the process now). The instruction counts
+// include valgrind's count of `rep stosb` per byte (memset of the residual and Jacobian arrays,
+// 75 M), which costs far less time than it counts.
+//
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
 
