@@ -99,11 +99,13 @@ void System::finalise() {
   }
 
   root_offset_.clear();
+  root_comps_.clear();
   num_roots_ = 0;
   signal_offset_.clear();
   signal_names_.clear();
   for (auto& c : comps_) {
     root_offset_.push_back(num_roots_);
+    if (c->num_roots() > 0) root_comps_.push_back(static_cast<int>(root_offset_.size()) - 1);
     num_roots_ += c->num_roots();
     signal_offset_.push_back(static_cast<int>(signal_names_.size()));
     c->signal_names(signal_names_);
@@ -142,8 +144,7 @@ void System::jacobian(double t, const double* y, const double* yp, double a, dou
 }
 
 void System::roots(double t, const double* y, const double* yp, double* g) const {
-  for (size_t c = 0; c < comps_.size(); ++c)
-    if (comps_[c]->num_roots() > 0) comps_[c]->roots(t, y, yp, g + root_offset_[c]);
+  for (int c : root_comps_) comps_[c]->roots(t, y, yp, g + root_offset_[c]);
 }
 
 std::vector<int> System::root_directions() const {

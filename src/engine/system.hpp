@@ -95,6 +95,7 @@ class System {
   Layout layout_;
   std::vector<int> col_ptr_, row_idx_;
   std::vector<int> root_offset_;  // per component, into the concatenated roots
+  std::vector<int> root_comps_;   // the components with roots (IDA evaluates them every step)
   std::vector<int> signal_offset_;
   std::vector<std::string> signal_names_;
   int num_roots_ = 0;
