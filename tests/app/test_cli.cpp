@@ -158,6 +158,25 @@ TEST(Cli, StreamedRowsAreTheInMemoryRunsBytes) {
   EXPECT_NE(slurp(a + "/summary.json").find(fmt::format("\"rows\": {},", run.series.t.size())), std::string::npos);
 }
 
+// summary.json times the integration (wall_s, real_time_factor = t_reached / wall_s) and, apart,
+// what came before it (setup_wall_s: loading, build, power flow, initialisation).
+TEST(Cli, SummaryTimesTheIntegrationAndTheSetupApart) {
+  const std::string a = fresh_dir("summary_times");
+  ASSERT_EQ(run_cli("run cases/psse/kundur_fault.yaml --quiet --out " + a).code, 0);
+  const std::string s = slurp(a + "/summary.json");
+  auto number = [&](const std::string& key) {
+    const auto at = s.find("\"" + key + "\": ");
+    EXPECT_NE(at, std::string::npos) << key << "\n" << s;
+    return at == std::string::npos ? -1.0 : std::stod(s.substr(at + key.size() + 4));
+  };
+  const double wall = number("wall_s"), setup = number("setup_wall_s");
+  EXPECT_GT(wall, 0);
+  EXPECT_GT(setup, 0);
+  // wall_s is printed to 1e-6 s, the factor to 6 digits.
+  const double factor = number("real_time_factor");
+  EXPECT_NEAR(factor, number("t_reached") / wall, factor * (0.5e-6 / wall + 1e-5));
+}
+
 TEST(Cli, EmtRefusesWhatItDoesNotHaveClearly) {
   // Fault reactance has no EMT counterpart (resistive faults only): one line naming the field.
   auto r = run_cli("run cases/kundur_two_area/fault.yaml --set simulation.formulation=emt "
