@@ -76,6 +76,27 @@ TEST(ImportedCase, TreeIsTheParseOfItsTextForTheImportQuirks) {
   }
 }
 
+std::vector<std::string> errors_of(const std::string& path, const std::vector<std::string>& overrides) {
+  try {
+    load_case(path, overrides);
+  } catch (const InputError& e) {
+    return e.messages();
+  }
+  return {};
+}
+
+// Errors in an imported element point into the text `tcsim import` writes (the messages as they
+// were when that text was parsed back).
+TEST(ImportedCase, ErrorsPointIntoTheImportedText) {
+  const std::string c = kSrc + "cases/psse/kundur_fault.yaml", raw = kSrc + "cases/psse/kundur.raw (imported)";
+  EXPECT_EQ(errors_of(c, {"lines.5_6_2.r_pu=0", "lines.5_6_2.x_pu=0"}),
+            std::vector<std::string>{raw + ":31:5: lines[5_6_2].x_pu: zero series impedance"});
+  const auto refs = errors_of(c, {"buses=[{id: \"1\"}]"});
+  ASSERT_GE(refs.size(), 2u);
+  EXPECT_EQ(refs[0], raw + ":30:25: lines[5_6_1].from: no bus '5' (did you mean '1'?)");
+  EXPECT_EQ(refs[1], raw + ":30:34: lines[5_6_1].to: no bus '6' (did you mean '1'?)");
+}
+
 // What the tree cannot reproduce falls back to the text: a line break in a source comment.
 TEST(ImportedCase, TextsTheTreeWouldNotReproduceLeaveItNull) {
   ImportedNetwork net = read_psse_raw(kSrc + "cases/psse/kundur.raw");
