@@ -180,7 +180,8 @@ void BM_ScaleRun(benchmark::State& state) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     const io::CaseSpec spec = io::load_case(path);
-    const double load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double load_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const app::CaseRun run = app::simulate_case(spec, path, {}, dir + "/timeseries.csv");
     app::write_case_run(spec, run, dir);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

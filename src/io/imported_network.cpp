@@ -38,7 +38,8 @@ class FlowMap {
 
   void num(const char* k, double& x, Num o) {
     // A bus's nominal voltage is data, not a choice: written even when it equals the default.
-    if (all_ || !o.def || *o.def != x || std::string(k) == "v_kv") add(k, scalar(shortest(x), false));
+    if (all_ || !o.def || *o.def != x || std::string(k) == "v_kv")
+      add(k, scalar(shortest(x), false));
   }
   void integer(const char* k, long& x, Int o) {
     if (all_ || !o.def || *o.def != x) add(k, scalar(std::to_string(x), false));
@@ -150,8 +151,10 @@ class Doc {
     switch (n.kind) {
       case YNode::Kind::Scalar:
         if (n.quoted) {
-          for (const char c : n.scalar)
-            if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) exact = false;
+          for (const char c : n.scalar) {
+            const auto u = static_cast<unsigned char>(c);
+            if (u < 0x20 || u > 0x7e) exact = false;
+          }
           text += quoted(n.scalar);
         } else {
           text += n.scalar;

@@ -97,7 +97,8 @@ TEST(CsvStream, NumbersAreWrittenAsPrintfPercentTenG) {
                            1234567890.5, 1234567891.5, -9999999999.5, 123456789.25, 123456789.75,
                            0.1234567890625, 9.5367431640625e-7, 1e-10, 9.99999999999e-11,
                            9999999999.4, 9999999999.6};
-  for (int k = 0; k < 2000; ++k) v.push_back(std::ldexp(static_cast<double>(2 * k + 1), -(k % 40)) + 1e9 * (k % 3));
+  for (int k = 0; k < 2000; ++k)
+    v.push_back(std::ldexp(static_cast<double>(2 * k + 1), -(k % 40)) + 1e9 * (k % 3));
   for (int k = 1; k < 20000; ++k) {
     v.push_back(std::sin(0.37 * k) * std::pow(10.0, k % 41 - 20));
     v.push_back(1.0 / k);

@@ -76,7 +76,8 @@ TEST(ImportedCase, TreeIsTheParseOfItsTextForTheImportQuirks) {
   }
 }
 
-std::vector<std::string> errors_of(const std::string& path, const std::vector<std::string>& overrides) {
+std::vector<std::string> errors_of(const std::string& path,
+                                   const std::vector<std::string>& overrides) {
   try {
     load_case(path, overrides);
   } catch (const InputError& e) {
@@ -88,7 +89,8 @@ std::vector<std::string> errors_of(const std::string& path, const std::vector<st
 // Errors in an imported element point into the text `tcsim import` writes (the messages as they
 // were when that text was parsed back).
 TEST(ImportedCase, ErrorsPointIntoTheImportedText) {
-  const std::string c = kSrc + "cases/psse/kundur_fault.yaml", raw = kSrc + "cases/psse/kundur.raw (imported)";
+  const std::string c = kSrc + "cases/psse/kundur_fault.yaml",
+                    raw = kSrc + "cases/psse/kundur.raw (imported)";
   EXPECT_EQ(errors_of(c, {"lines.5_6_2.r_pu=0", "lines.5_6_2.x_pu=0"}),
             std::vector<std::string>{raw + ":31:5: lines[5_6_2].x_pu: zero series impedance"});
   const auto refs = errors_of(c, {"buses=[{id: \"1\"}]"});
