@@ -49,28 +49,31 @@
 // was parsed back by yaml-cpp and the resolved case written through YAML::Emitter; now the
 // import builds its tree with its text (io::imported_case) and io::TextWriter writes the same
 // resolved text directly. CSV numbers: %.10g by integer arithmetic, rows written in place.
+// System::roots visits only the components with roots.
 // Files and results are byte for byte those before (CSV and case.resolved.yaml of npcc_fault,
 // kundur_fault and three-area A; the four systems' `tcsim import` output).
 //
 //   |                                           | main b0e86be | npcc2   |
 //   |-------------------------------------------|--------------|---------|
-//   | whole process                             | 2 058 M      | 1 616 M |
+//   | whole process                             | 2 058 M      | 1 596 M |
 //   | case loading (RAW + DYR import, YAML)     | 316 M        | 45 M    |
 //   |   yaml-cpp parse of the imported text     | 137 M        | 0       |
 //   |   resolved case text                      | 142 M        | 3.5 M   |
 //   |   RAW + DYR import / its tree built       | 20 M / -     | 20 / 9 M |
 //   | build, power flow, initialisation         | 16 M         | 16 M    |
-//   | integration (Simulator::run, summary's wall_s) | 1 714 M | 1 543 M |
-//   |   IDA steps (IDASolve)                    | 1 263 M      | 1 263 M |
+//   | integration (Simulator::run, summary's wall_s) | 1 714 M | 1 523 M |
+//   |   IDA steps (IDASolve)                    | 1 263 M      | 1 243 M |
 //   |     KLU solves / refactorisations         | 352 / 165 M  | same    |
-//   |     residuals / Jacobians / roots         | 242 / 172 / 54 M | same |
+//   |     residuals / Jacobians / roots         | 242 / 172 / 54 M | 242 / 172 / 34 M |
 //   |     IDA vector kernels (ours)             | 287 M        | same    |
 //   |   restarts: IDACalcIC / empty-row check   | 74 / 27 M    | same    |
 //   |   recording: signals / CSV numbers        | 61 / 260 M   | 61 / 88 M |
 //   | dynamic loader                            | 7 M          | 7 M     |
 //   | steps / Jacobians / IDACalcIC calls       | 2 220 / 269 / 8 | same |
-//   | `perf stat` task-clock, 10 runs, load 2.5 | 196 ms       | 175 ms  |
-//   | `tcsim validate` (load + build + check)   | 52 ms        | 34 ms   |
+//   | task-clock, median of 15 interleaved runs | 225 ms       | 189 ms  |
+//   | the same, `tcsim validate` (load, build)  | 72 ms        | 44 ms   |
+//   | the same, bare `tcsim` (process start)    | 15 ms        | 15 ms   |
+//   (`perf stat`, 23:42, load average 2.3-3.4; at load 2.5 earlier 196 -> 175 ms and 52 -> 34 ms)
 //
 // At load 2.5-3.0 (23:30): BM_ScaleRun/2 (the whole run in process) 0.147 s wall = 68x real
 // time, of it 0.011 s setup and 0.134 s integration with recording; BM_ScaleFault/2 (the
