@@ -44,14 +44,58 @@
 // GENCLS machines 71_1 and 68_1 (x'd = 0.02 pu; a current nearly on the imaginary axis), and
 // taking those out of the test saves only 7-12 % of the steps for twice the angle error.
 //
+// Outside the integration (branch npcc2, from main b0e86be; callgrind of `tcsim run
+// cases/psse/npcc_fault.yaml`, whole process, instructions): the in-memory import's case text
+// was parsed back by yaml-cpp and the resolved case written through YAML::Emitter; now the
+// import builds its tree with its text (io::imported_case) and io::TextWriter writes the same
+// resolved text directly. CSV numbers: %.10g by integer arithmetic, rows written in place.
+// System::roots visits only the components with roots.
+// Files and results are byte for byte those before (CSV and case.resolved.yaml of npcc_fault,
+// kundur_fault and three-area A; the four systems' `tcsim import` output).
+//
+//   |                                           | main b0e86be | npcc2   |
+//   |-------------------------------------------|--------------|---------|
+//   | whole process                             | 2 058 M      | 1 596 M |
+//   | case loading (RAW + DYR import, YAML)     | 316 M        | 45 M    |
+//   |   yaml-cpp parse of the imported text     | 137 M        | 0       |
+//   |   resolved case text                      | 142 M        | 3.5 M   |
+//   |   RAW + DYR import / its tree built       | 20 M / -     | 20 / 9 M |
+//   | build, power flow, initialisation         | 16 M         | 16 M    |
+//   | integration (Simulator::run, summary's wall_s) | 1 714 M | 1 523 M |
+//   |   IDA steps (IDASolve)                    | 1 263 M      | 1 243 M |
+//   |     KLU solves / refactorisations         | 352 / 165 M  | same    |
+//   |     residuals / Jacobians / roots         | 242 / 172 / 54 M | 242 / 172 / 34 M |
+//   |     IDA vector kernels (ours)             | 287 M        | same    |
+//   |   restarts: IDACalcIC / empty-row check   | 74 / 27 M    | same    |
+//   |   recording: signals / CSV numbers        | 61 / 260 M   | 61 / 88 M |
+//   | dynamic loader                            | 7 M          | 7 M     |
+//   | steps / Jacobians / IDACalcIC calls       | 2 220 / 269 / 8 | same |
+//   | task-clock, median of 15 interleaved runs | 225 ms       | 189 ms  |
+//   | the same, `tcsim validate` (load, build)  | 72 ms        | 44 ms   |
+//   | the same, bare `tcsim` (process start)    | 15 ms        | 15 ms   |
+//   (`perf stat`, 23:42, load average 2.3-3.4; at load 2.5 earlier 196 -> 175 ms and 52 -> 34 ms)
+//
+// At load 2.5-3.0 (23:30): BM_ScaleRun/2 (the whole run in process) 0.147 s wall = 68x real
+// time, of it 0.011 s setup and 0.134 s integration with recording; BM_ScaleFault/2 (the
+// integration without recording) 0.134 s wall, 0.108 s CPU (74x, CPU 93x); BM_ScaleEig/2
+// 0.25 s CPU (0.054 linearise + 0.195 eigen-solution). The process itself adds its start:
+// 13-17 ms task-clock for a bare `tcsim` (25 shared libraries; empty programs linked with Open
+// MPI's two libraries take 8.5 ms more than without), so `tcsim run` is ~55-60x real time and
+// the integration alone ~75x: the 100x goal needs the integration a third faster (KLU, IDA and
+// the models' residuals and Jacobians are 80 % of the process now). The instruction counts
+// include valgrind's count of `rep stosb` per byte (memset of the residual and Jacobian arrays,
+// 75 M), which costs far less time than it counts.
+//
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <ctime>
+#include <filesystem>
 #include <string>
 
 #include "analysis/modal.hpp"
+#include "app/case_run.hpp"
 #include "app/model_builder.hpp"
 #include "engine/simulator.hpp"
 #include "io/case_loader.hpp"
@@ -124,6 +168,43 @@ BENCHMARK(BM_ScaleFaultSolvingRestarts)
     ->DenseRange(0, 3)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// The whole of `tcsim run CASE` but the process start, in process: loading (the RAW and DYR
+// import included), build, power flow, initialisation, the integration with its recording
+// streamed to timeseries.csv, then summary.json and case.resolved.yaml written. BM_ScaleFault
+// times the integration alone, without the recording.
+void BM_ScaleRun(benchmark::State& state) {
+  const std::string path =
+      std::string(TCSIM_SOURCE_DIR) + "/cases/psse/" + kCases[static_cast<int>(state.range(0))];
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "tcsim_bench_scale_run").string();
+  double wall = 0, cpu = 0, setup = 0, integration = 0, t_end = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    const io::CaseSpec spec = io::load_case(path);
+    const double load_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const app::CaseRun run = app::simulate_case(spec, path, {}, dir + "/timeseries.csv");
+    app::write_case_run(spec, run, dir);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    if (run.code != 0) state.SkipWithError("the case did not run");
+    state.SetLabel(spec.name);
+    setup += load_s + run.setup_wall_s;
+    integration += run.wall_s;
+    t_end = spec.simulation.t_end;
+  }
+  const double iters = static_cast<double>(state.iterations());
+  state.counters["run_s"] = wall / iters;
+  state.counters["run_cpu_s"] = cpu / iters;
+  state.counters["real_time_factor"] = t_end * iters / wall;
+  state.counters["real_time_factor_cpu"] = t_end * iters / cpu;
+  state.counters["setup_s"] = setup / iters;              // loading, build, power flow, init
+  state.counters["integration_s"] = integration / iters;  // summary.json's wall_s
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_ScaleRun)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_ScaleEig(benchmark::State& state) {
   const io::CaseSpec spec = scale_case(static_cast<int>(state.range(0)));
