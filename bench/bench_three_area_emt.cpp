@@ -14,7 +14,12 @@
 //   earlier run); 980 k steps (817-820 per cycle), 31-32 root events per cycle, 26 k restarts,
 //   260 k Jacobians, 1.2-1.4 ms wall per restart. With EMT's step growth limit 10
 //   (simulation.max_step_growth): pole_shift 30.4 s, 0.66x (load 1.9), 877 k steps (730 per
-//   cycle), 185 k Jacobians, 1.17 ms per restart. The goal (1x, 5x stretch) is not met.
+//   cycle), 185 k Jacobians, 1.17 ms per restart. Then (Dec 16, later): the boost control's DFT
+//   bank declared consistent, line snubbers R_s = 300 X (the case file), the PLL integrator's
+//   tolerance of its scale, KLU with AMD: pole_shift 692 k steps (577 per cycle), 25.7 k
+//   restarts, 140 k Jacobians; wall 20.7 s, 0.97x (load 2.0-2.3, 0.80 ms per restart) in one
+//   run, 25.5 s, 0.79x in a later one (load 1.2-1.7; none 0.80x, lead_lag 0.78x, the same
+//   binary). The goal (1x, 5x stretch) is not met reliably.
 #include <benchmark/benchmark.h>
 
 #include <string>
