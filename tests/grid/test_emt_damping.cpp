@@ -97,6 +97,37 @@ double resonance_decay_rate(double r_over_x, double* omega_d = nullptr, Snubber 
   return std::log(ap[p0] / ap[p2]) / (tp[p2] - tp[p0]);
 }
 
+// Between two sources, a run of the line starts on its periodic steady state and its measured
+// fundamental-frequency two-port is EmtLine::abcd's (which the EMT power flow uses).
+void expect_the_run_holds_the_two_port(const EmtLineData& d) {
+  const Eigen::Matrix2cd m = EmtLine::abcd(d);
+  const cplx z_eq = m(0, 1), y_half = (m(0, 0) - 1.0) / m(0, 1);
+  const cplx v1 = std::polar(1.0, 0.0), v2 = std::polar(0.97, -0.4);
+  const cplx i2 = (m(0, 0) * v2 - v1) / m(0, 1);  // into the line at the to end
+  const cplx i1 = m(1, 0) * v2 - m(1, 1) * i2;
+  const cplx zs{0.0, 0.05};
+  engine::System sys;
+  sys.emplace<EmtBus>("1", v1, kW, true, 0.0);
+  sys.emplace<EmtBus>("2", v2, kW, true, 0.0);
+  sys.emplace<EmtSource>("S1", "1", v1 + zs * i1, zs, kW, kS).set_initial_voltage(v1);
+  sys.emplace<EmtSource>("S2", "2", v2 + zs * i2, zs, kW, kS).set_initial_voltage(v2);
+  sys.emplace<EmtLine>("L", "1", "2", d, kW, kS, kKv).set_initial_voltages(v1, v2);
+  sys.finalise();
+  const double ib = peak_current_ka(kS, kKv);
+  const auto run = test::run_emt(sys, 0.1, 1.0 / (kF * 128),
+                                 {"bus.1.va_pu", "bus.2.va_pu", "line.L.ia_ka", "line.L.ia_to_ka"});
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  const double t1 = 0.1 - 1 / kF;
+  const cplx mv1 = test::fundamental(run, 0, t1, kF), mv2 = test::fundamental(run, 1, t1, kF);
+  const cplx mi1 = test::fundamental(run, 2, t1, kF) / ib,
+             mi2 = test::fundamental(run, 3, t1, kF) / ib;
+  const cplx yh = (mi1 + mi2) / (mv1 + mv2);
+  const cplx zm = (mv1 - mv2) / (mi1 - mv1 * yh);
+  EXPECT_NEAR(std::abs(mi1 - i1), 0.0, 1e-6 * std::abs(i1));
+  EXPECT_NEAR(std::abs(zm - z_eq) / std::abs(z_eq), 0.0, 1e-6);
+  EXPECT_NEAR(std::abs(yh - y_half) / std::abs(y_half), 0.0, 1e-6);
+}
+
 }  // namespace
 
 TEST(EmtDamping, LeakageResonanceDecaysAtOneOverTwoRpC) {
@@ -125,32 +156,7 @@ TEST(EmtDamping, LineTwoPortIsTheChainWithTheResistorsAndTheRunHoldsIt) {
   EmtLineData d;
   d.z1 = {0.04, 0.5}, d.z0 = {0.12, 1.5}, d.b1 = 0.8, d.b0 = 0.48, d.sections = 3;
   d.damping_r_over_x = 20;
-  const Eigen::Matrix2cd m = EmtLine::abcd(d);
-  const cplx z_eq = m(0, 1), y_half = (m(0, 0) - 1.0) / m(0, 1);
-  const cplx v1 = std::polar(1.0, 0.0), v2 = std::polar(0.97, -0.4);
-  const cplx i2 = (m(0, 0) * v2 - v1) / m(0, 1);  // into the line at the to end
-  const cplx i1 = m(1, 0) * v2 - m(1, 1) * i2;
-  const cplx zs{0.0, 0.05};
-  engine::System sys;
-  sys.emplace<EmtBus>("1", v1, kW, true, 0.0);
-  sys.emplace<EmtBus>("2", v2, kW, true, 0.0);
-  sys.emplace<EmtSource>("S1", "1", v1 + zs * i1, zs, kW, kS).set_initial_voltage(v1);
-  sys.emplace<EmtSource>("S2", "2", v2 + zs * i2, zs, kW, kS).set_initial_voltage(v2);
-  sys.emplace<EmtLine>("L", "1", "2", d, kW, kS, kKv).set_initial_voltages(v1, v2);
-  sys.finalise();
-  const double ib = peak_current_ka(kS, kKv);
-  const auto run = test::run_emt(sys, 0.1, 1.0 / (kF * 128),
-                                 {"bus.1.va_pu", "bus.2.va_pu", "line.L.ia_ka", "line.L.ia_to_ka"});
-  ASSERT_TRUE(run.result.ok) << run.result.message;
-  const double t1 = 0.1 - 1 / kF;
-  const cplx mv1 = test::fundamental(run, 0, t1, kF), mv2 = test::fundamental(run, 1, t1, kF);
-  const cplx mi1 = test::fundamental(run, 2, t1, kF) / ib,
-             mi2 = test::fundamental(run, 3, t1, kF) / ib;
-  const cplx yh = (mi1 + mi2) / (mv1 + mv2);
-  const cplx zm = (mv1 - mv2) / (mi1 - mv1 * yh);
-  EXPECT_NEAR(std::abs(mi1 - i1), 0.0, 1e-6 * std::abs(i1));
-  EXPECT_NEAR(std::abs(zm - z_eq) / std::abs(z_eq), 0.0, 1e-6);
-  EXPECT_NEAR(std::abs(yh - y_half) / std::abs(y_half), 0.0, 1e-6);
+  expect_the_run_holds_the_two_port(d);
   // The resistors' loss at the fundamental: a branch R + jX with R_p = k X across it is
   // 1 / (1 / (R + jX) + 1 / (k X)), whose resistance is R + X / k to first order in 1 / k
   // (k = 20: X / k = 0.015 pu, exact 0.0148; the chain without charging, one section).
@@ -252,30 +258,5 @@ TEST(EmtDamping, ASnubberLosesLittleAtTheFundamentalAndTheRunHoldsItsTwoPort) {
   EmtLineData d;
   d.z1 = {0.04, 0.5}, d.z0 = {0.12, 1.5}, d.b1 = 0.8, d.b0 = 0.48, d.sections = 3;
   d.damping_r_over_x = 200, d.snubber_r_over_x = 20, d.snubber_corner_pu = 5;
-  const Eigen::Matrix2cd m = EmtLine::abcd(d);
-  const cplx z_eq = m(0, 1), y_half = (m(0, 0) - 1.0) / m(0, 1);
-  const cplx v1 = std::polar(1.0, 0.0), v2 = std::polar(0.97, -0.4);
-  const cplx i2 = (m(0, 0) * v2 - v1) / m(0, 1);
-  const cplx i1 = m(1, 0) * v2 - m(1, 1) * i2;
-  const cplx zs{0.0, 0.05};
-  engine::System sys;
-  sys.emplace<EmtBus>("1", v1, kW, true, 0.0);
-  sys.emplace<EmtBus>("2", v2, kW, true, 0.0);
-  sys.emplace<EmtSource>("S1", "1", v1 + zs * i1, zs, kW, kS).set_initial_voltage(v1);
-  sys.emplace<EmtSource>("S2", "2", v2 + zs * i2, zs, kW, kS).set_initial_voltage(v2);
-  sys.emplace<EmtLine>("L", "1", "2", d, kW, kS, kKv).set_initial_voltages(v1, v2);
-  sys.finalise();
-  const double ib = peak_current_ka(kS, kKv);
-  const auto run = test::run_emt(sys, 0.1, 1.0 / (kF * 128),
-                                 {"bus.1.va_pu", "bus.2.va_pu", "line.L.ia_ka", "line.L.ia_to_ka"});
-  ASSERT_TRUE(run.result.ok) << run.result.message;
-  const double t1 = 0.1 - 1 / kF;
-  const cplx mv1 = test::fundamental(run, 0, t1, kF), mv2 = test::fundamental(run, 1, t1, kF);
-  const cplx mi1 = test::fundamental(run, 2, t1, kF) / ib,
-             mi2 = test::fundamental(run, 3, t1, kF) / ib;
-  const cplx yh = (mi1 + mi2) / (mv1 + mv2);
-  const cplx zm = (mv1 - mv2) / (mi1 - mv1 * yh);
-  EXPECT_NEAR(std::abs(mi1 - i1), 0.0, 1e-6 * std::abs(i1));
-  EXPECT_NEAR(std::abs(zm - z_eq) / std::abs(z_eq), 0.0, 1e-6);
-  EXPECT_NEAR(std::abs(yh - y_half) / std::abs(y_half), 0.0, 1e-6);
+  expect_the_run_holds_the_two_port(d);
 }
