@@ -326,9 +326,8 @@ struct Simulator::Impl {
   // The variables with the largest estimated local error against their tolerance, after an
   // error-test failure: what the step could not resolve.
   std::string largest_local_errors(int count) {
-    std::vector<double> w(sys.size());
-    if (IDAGetErrWeights(mem, work) != IDA_SUCCESS) return {};
-    std::copy(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + sys.size(), w.begin());
+    if (!error_weights()) return {};
+    const std::vector<double>& w = w_buf;
     if (IDAGetEstLocalErrors(mem, work) != IDA_SUCCESS) return {};
     const double* err = N_VGetArrayPointer(work);
     std::vector<std::pair<double, int>> e(sys.size());
@@ -344,13 +343,19 @@ struct Simulator::Impl {
     return out;
   }
 
+  // IDA's error weights into w_buf (kept between calls: no allocation per event), so that
+  // `work` is free for the quantity they weigh.
+  std::vector<double> w_buf;
+  bool error_weights() {
+    if (IDAGetErrWeights(mem, work) != IDA_SUCCESS) return false;
+    w_buf.assign(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + sys.size());
+    return true;
+  }
+
   // Before the event's re-initialisation (IDA's history still describes the solution up to t).
-  std::vector<double> w_buf;  // the error weights, kept between events
   double first_order_step(double t) {
     double h_last = 0;
-    if (IDAGetLastStep(mem, &h_last) != IDA_SUCCESS || IDAGetErrWeights(mem, work) != IDA_SUCCESS)
-      return 0;
-    w_buf.assign(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + sys.size());
+    if (IDAGetLastStep(mem, &h_last) != IDA_SUCCESS || !error_weights()) return 0;
     const std::vector<double>& w = w_buf;
     // At order 1 there is no y'' to go by. Within the first steps after a restart, though, the
     // step IDA took is the one chosen here for the restart, and it passed the error test: it is
@@ -454,12 +459,11 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
   // h_smooth: the first step for a continuous mode change (0: none, or not a root event).
   // claims_consistent: every changed component declared its mode change consistent
   // (Component::root_keeps_consistency); owners: the components whose roots fired.
-  // A cheap restart's point (after on_root), kept until IDA's first step after it succeeds.
+  // A cheap restart, pending until IDA's first step after it succeeds. Its point needs no copy:
+  // nothing restarts between it and that step, so y_event and root_owners still hold it.
   struct Speculative {
     bool pending = false;
     double te = 0, h_smooth = 0;
-    std::vector<double> y, yp;
-    std::vector<int> owners;
   } spec;
   auto restart = [&](double te, double h_smooth, bool claims_consistent,
                      const std::vector<int>* owners, bool allow_cheap = true) -> bool {
@@ -490,12 +494,7 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       const bool cheap = allow_cheap && m.opt.cheap_restarts && claims_consistent && after.no_worse;
       if (pass == 0 && claims_consistent && m.opt.cheap_restarts && allow_cheap)
         ++(cheap ? m.stats.cheap_restarts : m.stats.consistency_fallbacks);
-      if (cheap) {
-        spec.pending = true;
-        spec.te = te, spec.h_smooth = h_smooth;
-        spec.y = y_event, spec.yp = yp_event;
-        spec.owners = owners ? *owners : std::vector<int>{};
-      }
+      if (cheap) spec = {true, te, h_smooth};
       std::string err = cheap ? std::string() : m.calc_ic(te, t_next, pass == 0);
       // The first step from y'' before the event wherever y stayed continuous (the claim), with
       // or without the solve: IDACalcIC moves only algebraic y and differential y'.
@@ -600,9 +599,9 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
         spec.pending = false;
         --m.stats.cheap_restarts;
         ++m.stats.consistency_fallbacks;
-        m.load(spec.y, spec.yp);
+        m.load(y_event, yp_event);
         t = spec.te;
-        if (!restart(spec.te, spec.h_smooth, true, &spec.owners, false)) break;
+        if (!restart(spec.te, spec.h_smooth, true, &root_owners, false)) break;
         continue;
       }
       if (flag < 0) {

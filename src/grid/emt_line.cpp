@@ -72,27 +72,29 @@ void EmtLine::connect(const engine::Layout& l) {
     add3(node_[k], i_[k], one, zero);
     add3(node_[k + 1], i_[k], -one, zero);
   }
+  // Every section's resistors first, then the snubbers; each term's index is kept for the breaker.
   damping_terms_.assign(n, {});
-  if (const double g = data_.damping_g(); g > 0)
+  auto across_sections = [&](auto add_phase) {
     for (int k = 0; k < n; ++k)
       for (int p = 0; p < 3; ++p) {
-        const int a = node_[k][p], b = node_[k + 1][p];
-        const int first = static_cast<int>(terms_.size());
-        add(a, a, g), add(a, b, -g), add(b, a, -g), add(b, b, g);
-        damping_terms_[k][p] = {first, first + 1, first + 2, first + 3};
+        const std::size_t first = terms_.size();
+        add_phase(k, p, node_[k][p], node_[k + 1][p]);
+        for (std::size_t j = first; j < terms_.size(); ++j)
+          damping_terms_[k][p].push_back(static_cast<int>(j));
       }
-  snubber_terms_.assign(n, {});
+  };
+  if (const double g = data_.damping_g(); g > 0)
+    across_sections([&](int, int, int a, int b) {
+      add(a, a, g), add(a, b, -g), add(b, a, -g), add(b, b, g);
+    });
   if (data_.has_snubber()) {
     const double gs = data_.snubber_g(), tau = snubber_tau();
-    for (int k = 0; k < n; ++k)
-      for (int p = 0; p < 3; ++p) {
-        const int a = node_[k][p], b = node_[k + 1][p], u = snub_[k][p];
-        const int first = static_cast<int>(terms_.size());
-        add(a, a, gs), add(a, b, -gs), add(a, u, -gs);
-        add(b, a, -gs), add(b, b, gs), add(b, u, gs);
-        add(u, a, -1.0), add(u, b, 1.0), add(u, u, 1.0, tau);
-        for (int j = 0; j < 9; ++j) snubber_terms_[k][p][j] = first + j;
-      }
+    across_sections([&](int k, int p, int a, int b) {
+      const int u = snub_[k][p];
+      add(a, a, gs), add(a, b, -gs), add(a, u, -gs);
+      add(b, a, -gs), add(b, b, gs), add(b, u, gs);
+      add(u, a, -1.0), add(u, b, 1.0), add(u, u, 1.0, tau);
+    });
   }
   if (data_.b1 > 0 || data_.b0 > 0)
     for (int k = 0; k <= n; ++k) add3(node_[k], node_[k], zero, (k == 0 || k == n) ? c_half_ : cap);
@@ -147,23 +149,16 @@ bool EmtLine::on_root(int i, int, double t, double* y, double* yp) {
 }
 
 void EmtLine::apply_row(int end, int p) {
-  const bool shared = data_.sections == 1;  // one series current for both ends
-  const bool open = open_[end][p] || (shared && open_[1 - end][p]);
+  const bool open = section_open(end, p);
   const int row = i_[end_section(end)][p];
   for (std::size_t k = 0; k < terms_.size(); ++k) {
     if (terms_[k].row != row) continue;
     terms_[k] = closed_terms_[k];
     if (open && terms_[k].col != row) terms_[k].g = terms_[k].c = 0.0;
   }
-  if (data_.damping_g() > 0)
-    for (int k : damping_terms_[end_section(end)][p])
-      terms_[k].g = open ? 0.0 : closed_terms_[k].g;
-  // An open snubber carries no current and keeps its charge: only tau u' is left of its row.
-  if (data_.has_snubber())
-    for (int j = 0; j < 9; ++j) {
-      const int k = snubber_terms_[end_section(end)][p][j];
-      terms_[k].g = open ? 0.0 : closed_terms_[k].g;
-    }
+  // Open, the damping resistor and the snubber carry no current and the snubber keeps its
+  // charge: only tau u' is left of its row.
+  for (int k : damping_terms_[end_section(end)][p]) terms_[k].g = open ? 0.0 : closed_terms_[k].g;
 }
 
 void EmtLine::open_phase(int end, int p, double t, double* y, double* yp) {
@@ -252,17 +247,15 @@ double EmtLine::end_current(int p, bool to_end, const double* y, const double* y
   double i = to_end ? -y[i_[n - 1][p]] : y[i_[0][p]];
   for (int j = 0; j < 3; ++j) i += c_half_(p, j) * yp[v[j]];
   // The damping resistor's current (zero while its section's breaker is open).
+  // The damping resistor's and the snubber's, (v_end - v_inner - u) / R_s with u signed from
+  // node k to k+1; none while the end's section is open.
+  if (section_open(to_end ? 1 : 0, p)) return i;
   const Phases& inner = node_[to_end ? n - 1 : 1];
-  if (data_.damping_g() > 0) {
-    const Term& t = terms_[damping_terms_[to_end ? n - 1 : 0][p][to_end ? 3 : 0]];
-    i += t.g * (y[v[p]] - y[inner[p]]);
-  }
-  // The snubber's (zero while open): (v_end - v_inner - u) / R_s, u signed from node k to k+1.
+  const double dv = y[v[p]] - y[inner[p]];
+  if (data_.damping_g() > 0) i += data_.damping_g() * dv;
   if (data_.has_snubber()) {
-    const int sec = to_end ? n - 1 : 0;
-    const Term& t = terms_[snubber_terms_[sec][p][to_end ? 4 : 0]];
-    const double u = y[snub_[sec][p]];
-    i += t.g * (y[v[p]] - y[inner[p]] + (to_end ? u : -u));
+    const double u = y[snub_[to_end ? n - 1 : 0][p]];
+    i += data_.snubber_g() * (dv + (to_end ? u : -u));
   }
   return i;
 }

@@ -149,14 +149,16 @@ class EmtLine : public EmtLinear {
   std::array<std::array<bool, 3>, 2> open_{};
   std::array<std::array<double, 3>, 2> opened_at_{};
   std::vector<Term> closed_terms_;  // the terms with every phase closed
-  // Indices in terms_ of the damping conductance's four terms, per section and phase.
-  std::vector<std::array<std::array<int, 4>, 3>> damping_terms_;
-  // The snubbers: capacitor voltages per section, and per section and phase the indices in
-  // terms_ of the six node terms and of the u row's two node terms and its own term.
-  std::vector<Phases> snub_;
-  std::vector<std::array<std::array<int, 9>, 3>> snubber_terms_;
+  // Per section and phase, the indices in terms_ of the damping resistor's and the snubber's
+  // terms, whose g an open breaker zeroes (the snubber's u row keeps only tau u').
+  std::vector<std::array<std::vector<int>, 3>> damping_terms_;
+  std::vector<Phases> snub_;  // the snubbers' capacitor voltages, per section
   double snubber_tau() const { return 1.0 / (data_.snubber_corner_pu * omega_); }
   int end_section(int end) const { return end == 0 ? 0 : data_.sections - 1; }
+  // Phase p of end e's section is open: its own breaker pole, or for one section either end's.
+  bool section_open(int end, int p) const {
+    return open_[end][p] || (data_.sections == 1 && open_[1 - end][p]);
+  }
   void open_phase(int end, int p, double t, double* y, double* yp);
   // Terms of phase p's series-current row at end e: open while that end (or, for one section,
   // either end) is open, else the closed terms.

@@ -215,7 +215,10 @@ Network emt_equivalent_network(const io::CaseSpec& spec, const Network& net,
   if (params.damping_r_over_x > 0)
     for (auto& br : eq.branches) {
       if (br.kind != Branch::Kind::Transformer) continue;
-      const double g = 1.0 / (params.damping_r_over_x * (1.0 / br.y_series).imag());
+      EmtTransformerData d;
+      d.z = 1.0 / br.y_series;
+      d.damping_r_over_x = params.damping_r_over_x;
+      const double g = d.damping_g();
       br.y_series += g;  // the EMT transformer's g is per phase: the same in every sequence
       br.y0_series += g;
       update_primitives(br);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "io/fields.hpp"
+#include "io/yaml_writer.hpp"  // io::append_shortest
 
 namespace tcsim::io {
 
@@ -43,22 +44,10 @@ class TextWriter {
     if (!x.empty() || o.required) text(key, x, {});
   }
   void numlist(const char* key, std::vector<double>& x, Num, const char*) {
-    open_key(key);
-    out_ += " [";
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (i) out_ += ", ";
-      append_shortest(x[i]);
-    }
-    out_ += ']';
+    flow_list(key, x, [&](double v) { append_shortest(v); });
   }
   void textlist(const char* key, std::vector<std::string>& x, const char*) {
-    open_key(key);
-    out_ += " [";
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (i) out_ += ", ";
-      append_quoted(x[i]);
-    }
-    out_ += ']';
+    flow_list(key, x, [&](const std::string& v) { append_quoted(v); });
   }
   void loc(SourceLoc&) {}
 
@@ -144,10 +133,17 @@ class TextWriter {
     out_ += key;
     out_ += ':';
   }
-  void append_shortest(double x) {  // the text io::shortest gives
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    out_.append(buf, r.ptr);
+  void append_shortest(double x) { io::append_shortest(out_, x); }
+  // key: [a, b, ...], each element written by put.
+  template <class T, class Put>
+  void flow_list(const char* key, const std::vector<T>& x, Put put) {
+    open_key(key);
+    out_ += " [";
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (i) out_ += ", ";
+      put(x[i]);
+    }
+    out_ += ']';
   }
   void append_integer(long x) {
     char buf[24];

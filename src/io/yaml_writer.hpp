@@ -15,11 +15,16 @@
 
 namespace tcsim::io {
 
-// Shortest text that reads back to the same double.
-inline std::string shortest(double x) {
+// Shortest text that reads back to the same double, appended to `out` (no temporary).
+inline void append_shortest(std::string& out, double x) {
   char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, r.ptr);
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  out.append(buf, r.ptr);
+}
+inline std::string shortest(double x) {
+  std::string s;
+  append_shortest(s, x);
+  return s;
 }
 
 class Writer {

@@ -39,7 +39,10 @@ TEST(ThreeAreaEmt, CaseARunsThroughTheFault) {
       const std::string kb = std::string("tcsc.") + m + ".kb",
                         dkb = std::string("tcsc.") + m + ".dkb",
                         alpha = std::string("tcsc.") + m + ".alpha_deg";
-      const double pre = test::value_at(ts, 0.99, kb), ref = 1.75 + test::value_at(ts, 0.99, dkb);
+      const auto& tc = *std::find_if(spec.tcscs.begin(), spec.tcscs.end(),
+                                     [&](const auto& t) { return t.id == m; });
+      const double pre = test::value_at(ts, 0.99, kb),
+                   ref = tc.kb_ref + test::value_at(ts, 0.99, dkb);
       const double end = test::value_at(ts, 1.5, kb);
       std::printf("  %s: kB %.4f before the fault (reference %.4f), %.4f at 1.5 s\n", m, pre, ref,
                   end);
@@ -55,9 +58,10 @@ TEST(ThreeAreaEmt, CaseARunsThroughTheFault) {
       for (std::size_t r = 0; r < ts.rows.size(); ++r)
         if (ts.t[r] >= 1.2 - 1e-9) lo = std::min(lo, ts.rows[r][k]), hi = std::max(hi, ts.rows[r][k]);
       std::printf("  %s: kB in [%.4f, %.4f] over 1.2-1.5 s\n", m, lo, hi);
-      EXPECT_GT(lo, 1.25 - 0.1) << ctrl << " " << m;
-      EXPECT_LT(hi, 2.25 + 0.1) << ctrl << " " << m;
-      EXPECT_GT(end, 1.25 - 0.1) << ctrl << " " << m;
+      const double lowest = tc.kb_ref + tc.control.dkb_min, highest = tc.kb_ref + tc.control.dkb_max;
+      EXPECT_GT(lo, lowest - 0.1) << ctrl << " " << m;
+      EXPECT_LT(hi, highest + 0.1) << ctrl << " " << m;
+      EXPECT_GT(end, lowest - 0.1) << ctrl << " " << m;
       const int a = ts.column(alpha);
       for (const auto& row : ts.rows) {
         EXPECT_GE(row[a], 148.0 - 1e-9) << ctrl << " " << m;

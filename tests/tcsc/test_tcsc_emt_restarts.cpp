@@ -113,7 +113,7 @@ TEST(TcscEmtRestarts, TheBoostMeasurementBanksWithoutTheSolve) {
   o.record_dt = 0.01;
   const auto r = tcsc::run_emt_boost_bench(kPaper, tcsc::BoostControlParams{}, o);
   const auto& s = r.stats;
-  EXPECT_GE(s.root_events, 4 * 60 - 2);  // two banks and four valve events per cycle at least
+  EXPECT_GE(s.root_events, 4 * 60 - 2);  // the four valve events per cycle at least
   EXPECT_EQ(s.consistency_fallbacks, 0);
   EXPECT_LE(s.consistency_solves, 2);
   EXPECT_GE(s.cheap_restarts, s.root_events - 2) << s.root_events << " " << s.consistency_solves;
