@@ -266,7 +266,7 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       "  \"error_test_fails\": {},\n"
       "  \"nonlinear_conv_fails\": {},\n"
       "  \"events\": {{\"timed\": {}, \"root\": {}, \"reinits\": {}, \"consistency_solves\": {}, "
-      "\"cheap_restarts\": {}, \"consistency_fallbacks\": {}}},\n"
+      "\"cheap_restarts\": {}, \"warm_restarts\": {}, \"consistency_fallbacks\": {}}},\n"
       "  \"signals\": {},\n"
       "  \"rows\": {},\n"
       "  \"message\": {}\n"
@@ -276,7 +276,7 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       run.setup_wall_s, s.steps,
       s.residual_evals, s.jacobian_evals, s.nonlinear_iters, s.error_test_fails,
       s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits, s.consistency_solves,
-      s.cheap_restarts, s.consistency_fallbacks, run.series.names.size(),
+      s.cheap_restarts, s.warm_restarts, s.consistency_fallbacks, run.series.names.size(),
       run.rows, json_string(r.message));
 }
 

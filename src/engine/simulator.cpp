@@ -5,11 +5,16 @@
 
 #include <fmt/format.h>
 #include <ida/ida.h>
+#include <sundials/sundials_config.h>
+#if SUNDIALS_VERSION_MAJOR == 6
+#include <ida/ida_impl.h>  // IDA's history, for warm restarts
+#endif
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -52,6 +57,13 @@ struct Simulator::Impl {
     yp_rec = N_VNew_Serial(n, ctx);
     for (N_Vector v : {y, yp, abstol, id, work, y_rec, yp_rec})
       if (v) use_compiled_vector_ops(v);
+    for (N_Vector& v : hist) {
+      v = N_VNew_Serial(n, ctx);
+      if (!v) throw std::runtime_error("IDA allocation failed");
+      use_compiled_vector_ops(v);
+    }
+    held.assign(n, 0);
+    for (int i = 0; i < n; ++i) owner_of.push_back(sys.variables()[i].owner);
     A = SUNSparseMatrix(n, n, sys.nnz(), CSC_MAT, ctx);
     jac_full.assign(sys.nnz(), 0.0);
     in_pattern.assign(sys.nnz(), 0);
@@ -78,6 +90,8 @@ struct Simulator::Impl {
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
     for (N_Vector v : {y, yp, abstol, id, work, y_rec, yp_rec})
+      if (v) N_VDestroy(v);
+    for (N_Vector v : hist)
       if (v) N_VDestroy(v);
     if (ctx) SUNContext_Free(&ctx);
   }
@@ -284,7 +298,10 @@ struct Simulator::Impl {
   void residual_before_event(double t) {
     f_before.resize(sys.size());
     sys.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), f_before.data());
+    y_before.assign(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + sys.size());
+    yp_before.assign(N_VGetArrayPointer(yp), N_VGetArrayPointer(yp) + sys.size());
   }
+  std::vector<double> y_before, yp_before;  // the point at the root before the owners' jumps
 
   // After the event: unmoved = no row of the residual moved by more than a thousandth of its
   // variable's tolerance; no_worse = no row got further from zero than that (an event may bring a
@@ -350,6 +367,113 @@ struct Simulator::Impl {
     if (IDAGetErrWeights(mem, work) != IDA_SUCCESS) return false;
     w_buf.assign(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + sys.size());
     return true;
+  }
+
+  // Warm restarts. IDAReInit restarts BDF at order 1, where a smooth solution needs much shorter
+  // steps than at the order 3-5 IDA was using (three-area EMT: 0.6 us against 30 us), and a dozen
+  // steps with a Jacobian at nearly each to climb back. An event that only holds variables (a
+  // limit engages: the state stops, y' = 0; a valve blocks at its current zero) leaves every
+  // other variable smooth, still described by IDA's interpolating polynomial, and the held ones
+  // exactly described by a constant. So for such an event IDA's history is rebuilt at the event
+  // instant te instead: for a constant step h at the order q IDA used last, the modified divided
+  // differences phi_j are the backward differences nabla^j y(te) (Brenan, Campbell & Petzold,
+  // "Numerical Solution of Initial-Value Problems in DAEs", 1996, sec. 5.2.2), here of the old
+  // polynomial at te, te - h, ..., te - q h; a held variable gets phi_0 = y, phi_j = 0. IDA then
+  // steps on at order q from a fresh Jacobian; its error test judges the first step as any
+  // other and cuts step and order where the event's kink is felt. An event that releases a
+  // variable (y' jumps to a new motion, of which no derivative beyond y' is known: a valve
+  // firing, a limiter letting go) restarts as before: there the truncated history failed the
+  // error test three times in a row on the three-area EMT case, down to order 1 anyway.
+  // IDA has no interface for this: the fields are set in its memory (ida_impl.h, SUNDIALS 6).
+  // Measured (docs/design.md, "Warm restarts"): phasor fault cases 6-15 % fewer steps and 8-30 %
+  // fewer Jacobians, results as close to the tight runs as before.
+  std::array<N_Vector, 6> hist{};  // P(te - i h), i = 0..q, then nabla^i y(te)
+  std::vector<char> held;          // per variable: held by the event (history restarts)
+  std::vector<int> owner_of;       // per variable: its component
+  std::vector<double> g_plus;      // root functions just after te
+
+  bool warm_restart(double te, const std::vector<int>& owners) {
+#if SUNDIALS_VERSION_MAJOR == 6
+    auto* M = static_cast<IDAMem>(mem);
+    const int q = M->ida_kused;
+    const double h = std::min(std::fabs(M->ida_hh), std::fabs(M->ida_hused));
+    if (M->ida_nst < 1 || q < 1 || q > 5 || !(h > 0)) return false;
+    const double* yv = N_VGetArrayPointer(y);
+    const double* ypv = N_VGetArrayPointer(yp);
+    for (int i = 0; i < sys.size(); ++i) {
+      held[i] = 0;
+      if (yv[i] == y_before[i] && ypv[i] == yp_before[i]) continue;  // untouched
+      if (ypv[i] != 0.0 || std::find(owners.begin(), owners.end(), owner_of[i]) == owners.end())
+        return false;  // released, or moved by someone else than the event's owners
+      held[i] = 1;
+    }
+    // The old polynomial at te - i h, in IDAGetSolution's Newton form about tn (ida.c).
+    for (int i = 0; i <= q; ++i) {
+      const double delt = te - i * h - M->ida_tn;
+      double c = 1.0, gam = delt / M->ida_psi[0];
+      double cv[6] = {1.0};
+      for (int j = 1; j <= q; ++j) {
+        c *= gam;
+        gam = (delt + M->ida_psi[j - 1]) / M->ida_psi[j];
+        cv[j] = c;
+      }
+      N_VLinearCombination(q + 1, cv, M->ida_phi, hist[i]);
+    }
+    for (int j = 1; j <= q; ++j)  // after pass j, hist[j] = nabla^j y(te)
+      for (int i = q; i >= j; --i) N_VLinearSum(1.0, hist[i - 1], -1.0, hist[i], hist[i]);
+    for (int j = 0; j <= q; ++j) {
+      const double* d = j == 0 ? yv : N_VGetArrayPointer(hist[j]);
+      double* phi = N_VGetArrayPointer(M->ida_phi[j]);
+      for (int i = 0; i < sys.size(); ++i) phi[i] = held[i] && j > 0 ? 0.0 : d[i];
+    }
+    // The step state of a constant-step history (IDASetCoeffs recomputes the coefficients from
+    // psi, since ns = 0), out of IDA's initial doubling phase.
+    M->ida_tn = te;
+    M->ida_tretlast = te;
+    M->ida_hh = M->ida_hused = h;
+    M->ida_kk = M->ida_knew = q;
+    M->ida_phase = 1;
+    M->ida_ns = 0;
+    for (int j = 0; j <= q; ++j) M->ida_psi[j] = (j + 1) * h;
+    // A Jacobian for the new modes at the first step: IDANls sets up the linear solver when cj
+    // has moved by more than IDASetDeltaCjLSetup's band since the last setup.
+    double alphas = 0;
+    for (int i = 0; i < q; ++i) alphas -= 1.0 / (i + 1);
+    M->ida_cjold = 1e-3 * (-alphas / h);
+    // The root search restarts at te with the new modes' functions, as IDARcheck1 does at a
+    // start: a function exactly zero there (the one that fired) is inactive until it moves.
+    if (sys.num_roots() > 0) {
+      auto dirs = sys.root_directions();
+      check(IDASetRootDirection(mem, dirs.data()), "IDASetRootDirection");
+      M->ida_irfnd = 0;
+      M->ida_tlo = te;
+      M->ida_ttol = (std::fabs(te) + h) * M->ida_uround * 100.0;
+      sys.roots(te, yv, ypv, M->ida_glo);
+      ++M->ida_nge;
+      bool zero = false;
+      for (int i = 0; i < sys.num_roots(); ++i) {
+        M->ida_gactive[i] = M->ida_glo[i] != 0.0;
+        zero = zero || M->ida_glo[i] == 0.0;
+      }
+      if (zero) {
+        const double small = std::max(M->ida_ttol / h, 0.1) * h;
+        N_VLinearSum(1.0, y, small, yp, hist[0]);
+        g_plus.resize(sys.num_roots());
+        sys.roots(te + small, N_VGetArrayPointer(hist[0]), ypv, g_plus.data());
+        ++M->ida_nge;
+        for (int i = 0; i < sys.num_roots(); ++i)
+          if (!M->ida_gactive[i] && g_plus[i] != 0.0) {
+            M->ida_gactive[i] = SUNTRUE;
+            M->ida_glo[i] = g_plus[i];
+          }
+      }
+    }
+    ++stats.warm_restarts;
+    return true;
+#else
+    (void)te, (void)owners;
+    return false;
+#endif
   }
 
   // Before the event's re-initialisation (IDA's history still describes the solution up to t).
@@ -487,7 +611,6 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       return m.calc_ic(te, t_next);
     };
     for (int pass = 0; pass < m.opt.max_mode_iterations; ++pass) {
-      m.init_ida(te);
       Impl::AfterEvent after{false, false};
       if (pass == 0 && (h_smooth > 0 || claims_consistent)) after = m.compare_residual(te);
       const bool unmoved = after.unmoved;
@@ -495,10 +618,12 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       if (pass == 0 && claims_consistent && m.opt.cheap_restarts && allow_cheap)
         ++(cheap ? m.stats.cheap_restarts : m.stats.consistency_fallbacks);
       if (cheap) spec = {true, te, h_smooth};
+      const bool warm = cheap && m.opt.warm_restarts && owners && m.warm_restart(te, *owners);
+      if (!warm) m.init_ida(te);
       std::string err = cheap ? std::string() : m.calc_ic(te, t_next, pass == 0);
       // The first step from y'' before the event wherever y stayed continuous (the claim), with
       // or without the solve: IDACalcIC moves only algebraic y and differential y'.
-      if (err.empty() && (unmoved || claims_consistent) && h_smooth > 0)
+      if (!warm && err.empty() && (unmoved || claims_consistent) && h_smooth > 0)
         m.check(IDASetInitStep(m.mem, h_smooth), "IDASetInitStep");
       // Staged recovery (after Dynawo): once, retry from the pre-event point with every
       // component in its most solvable mode, e.g. loads at constant impedance, and the full

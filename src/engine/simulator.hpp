@@ -34,6 +34,9 @@ struct SolverOptions {
   // Root events their components declare consistent restart without IDACalcIC (simulator.cpp,
   // "Cheap restarts"); false: every restart solves, to compare against.
   bool cheap_restarts = true;
+  // A cheap restart after an event that only holds variables keeps IDA's history instead of
+  // restarting at order 1 (simulator.cpp, "Warm restarts"); false: IDAReInit, to compare against.
+  bool warm_restarts = true;
 };
 
 struct RunStats {
@@ -50,6 +53,7 @@ struct RunStats {
   long consistency_solves = 0;  // IDACalcIC calls
   long cheap_restarts = 0;       // restarts after a root event without IDACalcIC (claim held)
   long consistency_fallbacks = 0;  // root events claimed consistent whose residual moved
+  long warm_restarts = 0;          // cheap restarts that kept IDA's history (no IDAReInit)
   long steps_at_order[6] = {};   // steps taken with BDF order k (IDAGetLastOrder after each)
   long factorised_entries = 0;   // Jacobian entries KLU factorises (those ever nonzero), at the end
   long pattern_entries = 0;      // entries of the system's declared pattern

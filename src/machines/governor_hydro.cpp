@@ -93,13 +93,21 @@ int GovernorHydro::root_direction(int i) const {
 }
 
 bool GovernorHydro::on_root(int i, int dir, double, double* y, double* yp) {
-  if (i < 2) return vel_.on_root(i, dir);
-  if (!pi_.on_root(i - 2, dir)) return false;
+  if (i < 2 ? !vel_.on_root(i, dir) : !pi_.on_root(i - 2, dir)) return false;
   // The integrator freezes at a gate limit and runs again when released: its derivative jumps,
   // and is written here for the new mode (Tr xi' = el / r free, 0 clamped) so that the point
-  // stays consistent (root_keeps_consistency).
+  // stays consistent (root_keeps_consistency). So is the gate order's, c' = el' / r + xi' free
+  // and 0 clamped (el' = e' inside the velocity limit, 0 on it): c is algebraic, so its y'
+  // does not enter the residual, but a restart that keeps IDA's history (simulator.cpp, "Warm
+  // restarts") goes by it.
   const auto x = local(y);
-  yp[var_[XI]] = pi_.mode == Lim::Free ? vel_.out(x[E], p_.VELM, -p_.VELM) / (p_.r * p_.Tr) : 0.0;
+  const bool free = pi_.mode == Lim::Free;
+  yp[var_[XI]] = free ? vel_.out(x[E], p_.VELM, -p_.VELM) / (p_.r * p_.Tr) : 0.0;
+  const double el_rate = vel_.mode == Lim::Free ? yp[var_[E]] : 0.0;
+  yp[var_[C]] = free ? el_rate / p_.r + yp[var_[XI]] : 0.0;
+  // Clamped, c is the limit itself from the root on (the root is located to IDA's time
+  // tolerance, c to within its rounding of it: 1e-12 off, which the history would carry on).
+  if (!free) y[var_[C]] = pi_.mode == Lim::High ? p_.Gmax : p_.Gmin;
   return true;
 }
 

@@ -1,0 +1,128 @@
+// Warm restarts (simulator.cpp, "Warm restarts"): after an event that only holds a variable, IDA
+// steps on with its history instead of restarting at order 1; after one that releases a
+// variable it restarts as before. Closed form: a harmonic oscillator beside a ramp that stops at
+// a limit and later runs back down.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/block.hpp"
+#include "engine/simulator.hpp"
+
+using namespace tcsim::engine;
+
+namespace {
+
+constexpr double kOmega = 2 * M_PI;  // oscillator, rad/s
+constexpr double kRate = 1.0;        // ramp speed, 1/s
+constexpr double kLimit = 0.75;      // the ramp holds here from t = 0.75 s
+constexpr double kRelease = 2.0;     // and runs down from here
+
+// u' = omega v, v' = -omega u (u = cos omega t), z' = s with s = rate until z reaches the limit,
+// then 0 (held), then -rate from t = kRelease (released); w = u + z an algebraic follower.
+class HeldRamp : public Block<HeldRamp, 4, 4> {
+ public:
+  HeldRamp() : Block("r") {}
+  std::string kind() const override { return "test"; }
+  enum { U, V, Z, W };
+  void declare(Layout& l) override {
+    declare_own(l, {{"u", VarType::Differential},
+                    {"v", VarType::Differential},
+                    {"z", VarType::Differential},
+                    {"w", VarType::Algebraic}});
+  }
+  void connect(const Layout&) override {}
+  void initialise(double, double* y, double* yp) override {
+    y[var_[U]] = 1;
+    yp[var_[V]] = -kOmega;
+    yp[var_[Z]] = kRate;
+    y[var_[W]] = 1;
+  }
+  template <class S>
+  void eval(double, const S* x, const S* xp, S* f) const {
+    f[U] = xp[U] - kOmega * x[V];
+    f[V] = xp[V] + kOmega * x[U];
+    f[Z] = xp[Z] - slope_;
+    f[W] = x[W] - x[U] - x[Z];
+  }
+  int num_roots() const override { return 1; }
+  void roots(double t, const double* y, const double*, double* g) const override {
+    g[0] = slope_ > 0 ? y[var_[Z]] - kLimit : t - kRelease;
+  }
+  bool on_root(int, int, double, double*, double* yp) override {
+    if (slope_ < 0) return false;  // released already
+    slope_ = slope_ > 0 ? 0.0 : -kRate;
+    yp[var_[Z]] = slope_;
+    return true;
+  }
+  bool root_keeps_consistency(int) const override { return true; }
+  static double z_exact(double t) {
+    return t < kLimit ? kRate * t : t < kRelease ? kLimit : kLimit - kRate * (t - kRelease);
+  }
+
+ private:
+  double slope_ = kRate;
+};
+
+struct RampRun {
+  RunResult res;
+  double worst_u = 0, worst_z = 0, worst_w = 0;
+};
+
+RampRun run_ramp(bool warm) {
+  System sys;
+  sys.emplace<HeldRamp>();
+  sys.finalise();
+  std::vector<double> y, yp;
+  sys.initialise(y, yp);
+  SolverOptions o;
+  o.rtol = 1e-7;
+  o.atol = 1e-9;
+  o.record_dt = 0.05;
+  o.warm_restarts = warm;
+  Simulator sim(sys, o);
+  RampRun r;
+  Observer obs;
+  obs.record = [&](double t, const double* yy, const double*) {
+    r.worst_u = std::max(r.worst_u, std::fabs(yy[0] - std::cos(kOmega * t)));
+    r.worst_z = std::max(r.worst_z, std::fabs(yy[2] - HeldRamp::z_exact(t)));
+    r.worst_w = std::max(r.worst_w, std::fabs(yy[3] - yy[0] - yy[2]));
+  };
+  r.res = sim.run(0.0, 3.0, y, yp, obs);
+  return r;
+}
+
+}  // namespace
+
+TEST(WarmRestart, AHoldKeepsTheHistoryAReleaseRestarts) {
+  const RampRun warm = run_ramp(true);
+  ASSERT_TRUE(warm.res.ok) << warm.res.message;
+  EXPECT_EQ(warm.res.stats.root_events, 2);      // the limit at 0.75 s, the release at 2 s
+  EXPECT_EQ(warm.res.stats.cheap_restarts, 2);   // both declared and found consistent
+  EXPECT_EQ(warm.res.stats.warm_restarts, 1);    // the hold kept the history
+  EXPECT_EQ(warm.res.stats.reinits, 1);          // the release restarted IDA
+  EXPECT_EQ(warm.res.stats.consistency_solves, 0);
+  // The oscillator to the accuracy asked: the global error of rtol 1e-7 over three periods
+  // (2.1e-6 measured; 3.4e-6 with the cold restart); the ramp exact where it is held; the
+  // algebraic follower at the records (interpolated inside a step, where its constraint is not
+  // imposed) within twice its local tolerance rtol |w| + atol, |w| <= 1.75.
+  EXPECT_LT(warm.worst_u, 1e-5);
+  EXPECT_LT(warm.worst_z, 1e-12);
+  EXPECT_LT(warm.worst_w, 2 * (1e-7 * 1.75 + 1e-9));
+}
+
+TEST(WarmRestart, SavesTheClimbBackFromOrderOne) {
+  const RampRun warm = run_ramp(true), cold = run_ramp(false);
+  ASSERT_TRUE(warm.res.ok && cold.res.ok);
+  EXPECT_EQ(cold.res.stats.warm_restarts, 0);
+  EXPECT_EQ(cold.res.stats.reinits, 2);
+  // Same accuracy (within a factor of two of each other) ...
+  EXPECT_LT(warm.worst_u, 2 * cold.worst_u + 1e-7);
+  EXPECT_LT(cold.worst_u, 2 * warm.worst_u + 1e-7);
+  // ... for fewer steps at order 1 and fewer Jacobians: the cold restart at the hold climbs
+  // back from order 1 with steps of ~1e-5 s and a Jacobian at nearly each doubling.
+  EXPECT_LT(warm.res.stats.steps_at_order[1] + 5, cold.res.stats.steps_at_order[1]);
+  EXPECT_LT(warm.res.stats.jacobian_evals + 5, cold.res.stats.jacobian_evals);
+  EXPECT_LT(warm.res.stats.steps, cold.res.stats.steps);
+}
