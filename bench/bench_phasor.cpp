@@ -29,6 +29,7 @@
 #include <string>
 
 #include "analysis/modal.hpp"
+#include "app/case_run.hpp"
 #include "app/model_builder.hpp"
 #include "app/recorder.hpp"
 #include "engine/simulator.hpp"
@@ -40,16 +41,6 @@ namespace {
 
 io::CaseSpec kundur(const char* name) {
   return io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/kundur_two_area/" + name);
-}
-
-engine::SolverOptions solver_options(const io::CaseSpec& spec) {
-  engine::SolverOptions opt;
-  opt.rtol = spec.simulation.rtol;
-  opt.atol = spec.simulation.atol;
-  opt.max_step = spec.simulation.max_step;
-  opt.max_num_steps = spec.simulation.max_num_steps;
-  opt.record_dt = spec.record.dt;
-  return opt;
 }
 
 // Signals compared between the default and the tight run: rotor angles and electrical powers.
@@ -102,7 +93,7 @@ double max_difference(const io::TimeSeries& a, const io::TimeSeries& b, double d
 }
 
 void time_runs(benchmark::State& state, const io::CaseSpec& spec) {
-  const auto opt = solver_options(spec);
+  const auto opt = app::solver_options(spec);  // as `tcsim run`
   engine::RunStats stats;
   double wall = 0;
   for (auto _ : state) {

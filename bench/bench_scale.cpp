@@ -111,7 +111,7 @@ io::CaseSpec scale_case(int k) {
   return io::load_case(std::string(TCSIM_SOURCE_DIR) + "/cases/psse/" + kCases[k]);
 }
 
-void scale_fault(benchmark::State& state, bool cheap_restarts) {
+void scale_fault(benchmark::State& state, bool cheap_restarts, bool warm_restarts = true) {
   const io::CaseSpec spec = scale_case(static_cast<int>(state.range(0)));
   state.SetLabel(spec.name);
   engine::SolverOptions opt;
@@ -122,6 +122,7 @@ void scale_fault(benchmark::State& state, bool cheap_restarts) {
   opt.max_order = static_cast<int>(spec.simulation.max_order);
   opt.record_dt = spec.record.dt;
   opt.cheap_restarts = cheap_restarts;
+  opt.warm_restarts = warm_restarts;
   engine::RunStats stats;
   double wall = 0, cpu = 0;  // on a shared machine the process CPU time is the steadier figure
   std::size_t n = 0;
@@ -152,6 +153,7 @@ void scale_fault(benchmark::State& state, bool cheap_restarts) {
   state.counters["reinits"] = static_cast<double>(stats.reinits);
   state.counters["consistency_solves"] = static_cast<double>(stats.consistency_solves);
   state.counters["cheap_restarts"] = static_cast<double>(stats.cheap_restarts);
+  state.counters["warm_restarts"] = static_cast<double>(stats.warm_restarts);
   state.counters["fallbacks"] = static_cast<double>(stats.consistency_fallbacks);
   state.counters["klu_entries"] = static_cast<double>(stats.factorised_entries);
   const double per_step = wall / iters / static_cast<double>(std::max(1L, stats.steps));
@@ -168,6 +170,10 @@ BENCHMARK(BM_ScaleFaultSolvingRestarts)
     ->DenseRange(0, 3)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+// The same with every cheap restart at order 1 (SolverOptions::warm_restarts = false): what
+// keeping IDA's history after events that only hold variables saves.
+void BM_ScaleFaultColdRestarts(benchmark::State& state) { scale_fault(state, true, false); }
+BENCHMARK(BM_ScaleFaultColdRestarts)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // The whole of `tcsim run CASE` but the process start, in process: loading (the RAW and DYR
 // import included), build, power flow, initialisation, the integration with its recording

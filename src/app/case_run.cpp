@@ -145,6 +145,14 @@ engine::SolverOptions solver_options(const io::CaseSpec& spec) {
   // distance from the tight run (three-area A 0.0023 -> 0.0045 deg), so it stays IDA's there.
   opt.max_step_growth = sim.max_step_growth > 0 ? sim.max_step_growth : emt ? 10.0 : 2.0;
   opt.record_dt = spec.record.dt;
+  // Warm restarts (simulator.cpp) in phasor only. In EMT they kept the valve turn-offs at high
+  // order, but three-area A took as many steps (the two TCSCs' events drifted further apart,
+  // 40 instead of 30 restarts per cycle) and, at the EMT network's rtol 1e-6, the TCSC network's
+  // bolted fault at bus 2 (TcscEmtNetwork.RecoversFromABoltedFaultAtAnyNode) settled on another
+  // post-fault course than the converged one (|kB - 1.75| 0.068 against 0.102 at 2 s; the
+  // restarts at order 1 give 0.103): that response is sensitive, and the kinks a warm restart
+  // steps over get less resolution than a restart's short steps give them.
+  opt.warm_restarts = !emt;
   return opt;
 }
 

@@ -371,22 +371,24 @@ struct Simulator::Impl {
 
   // Warm restarts. IDAReInit restarts BDF at order 1, where a smooth solution needs much shorter
   // steps than at the order 3-5 IDA was using (three-area EMT: 0.6 us against 30 us), and a dozen
-  // steps with a Jacobian at nearly each to climb back. An event that only holds variables (a
-  // limit engages: the state stops, y' = 0; a valve blocks at its current zero) leaves every
-  // other variable smooth, still described by IDA's interpolating polynomial, and the held ones
-  // exactly described by a constant. So for such an event IDA's history is rebuilt at the event
-  // instant te instead: for a constant step h at the order q IDA used last, the modified divided
-  // differences phi_j are the backward differences nabla^j y(te) (Brenan, Campbell & Petzold,
-  // "Numerical Solution of Initial-Value Problems in DAEs", 1996, sec. 5.2.2), here of the old
-  // polynomial at te, te - h, ..., te - q h; a held variable gets phi_0 = y, phi_j = 0. IDA then
-  // steps on at order q from a fresh Jacobian; its error test judges the first step as any
-  // other and cuts step and order where the event's kink is felt. An event that releases a
-  // variable (y' jumps to a new motion, of which no derivative beyond y' is known: a valve
-  // firing, a limiter letting go) restarts as before: there the truncated history failed the
-  // error test three times in a row on the three-area EMT case, down to order 1 anyway.
+  // steps with a Jacobian at nearly each to climb back. An event that only holds variables (its
+  // owner writes y' = 0 for each: a non-windup limit engages, a valve blocks at its current
+  // zero) leaves every other variable smooth, still described by IDA's interpolating
+  // polynomial, and the held ones exactly described by a constant. For such an event IDA's
+  // history is rebuilt at the event instant te instead: for a constant step h at the order q
+  // IDA used last, the modified divided differences phi_j are the backward differences
+  // nabla^j y(te) (Brenan, Campbell & Petzold, "Numerical Solution of Initial-Value Problems in
+  // DAEs", 1996, sec. 5.2.2), here of the old polynomial at te, te - h, ..., te - q h; a held
+  // variable gets phi_0 = y, phi_j = 0. h is half the step IDA had planned, since the event's
+  // kink enters the first step. IDA then steps on at order q from a fresh Jacobian; its error
+  // test judges the first step as any other. Everything else restarts as before:
+  //  - a release (y' jumps to a new motion of which nothing beyond y' is known: a valve firing,
+  //    a limit letting go): the truncated history failed the error test three times in a row on
+  //    the three-area EMT case, down to order 1 anyway;
+  //  - a switch that writes nothing (a static clamp): the clamped quantity may be an algebraic
+  //    variable whose equation changed with no sign of it in y or y'; kept warm, its stale
+  //    history put the TCSC phasor cases 3-4 times further from their tight runs.
   // IDA has no interface for this: the fields are set in its memory (ida_impl.h, SUNDIALS 6).
-  // Measured (docs/design.md, "Warm restarts"): phasor fault cases 6-15 % fewer steps and 8-30 %
-  // fewer Jacobians, results as close to the tight runs as before.
   std::array<N_Vector, 6> hist{};  // P(te - i h), i = 0..q, then nabla^i y(te)
   std::vector<char> held;          // per variable: held by the event (history restarts)
   std::vector<int> owner_of;       // per variable: its component
@@ -396,17 +398,20 @@ struct Simulator::Impl {
 #if SUNDIALS_VERSION_MAJOR == 6
     auto* M = static_cast<IDAMem>(mem);
     const int q = M->ida_kused;
-    const double h = std::min(std::fabs(M->ida_hh), std::fabs(M->ida_hused));
+    const double h = 0.5 * std::min(std::fabs(M->ida_hh), std::fabs(M->ida_hused));
     if (M->ida_nst < 1 || q < 1 || q > 5 || !(h > 0)) return false;
     const double* yv = N_VGetArrayPointer(y);
     const double* ypv = N_VGetArrayPointer(yp);
+    int n_held = 0;
     for (int i = 0; i < sys.size(); ++i) {
       held[i] = 0;
       if (yv[i] == y_before[i] && ypv[i] == yp_before[i]) continue;  // untouched
       if (ypv[i] != 0.0 || std::find(owners.begin(), owners.end(), owner_of[i]) == owners.end())
         return false;  // released, or moved by someone else than the event's owners
       held[i] = 1;
+      ++n_held;
     }
+    if (n_held == 0) return false;  // a switch that wrote nothing, see above
     // The old polynomial at te - i h, in IDAGetSolution's Newton form about tn (ida.c).
     for (int i = 0; i <= q; ++i) {
       const double delt = te - i * h - M->ida_tn;

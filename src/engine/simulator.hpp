@@ -35,8 +35,9 @@ struct SolverOptions {
   // "Cheap restarts"); false: every restart solves, to compare against.
   bool cheap_restarts = true;
   // A cheap restart after an event that only holds variables keeps IDA's history instead of
-  // restarting at order 1 (simulator.cpp, "Warm restarts"); false: IDAReInit, to compare against.
-  bool warm_restarts = true;
+  // restarting at order 1 (simulator.cpp, "Warm restarts"). Off unless asked for: `tcsim run`
+  // asks in the phasor formulation only (case_run.cpp says why).
+  bool warm_restarts = false;
 };
 
 struct RunStats {

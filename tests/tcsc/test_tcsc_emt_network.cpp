@@ -210,17 +210,14 @@ TEST(TcscEmtNetwork, HoldsItsSteadyStateWithTheValvesSwitching) {
       "EMT TCSC network, %.1f s, P(power flow) %.3f MW. Before / after %.2f s: |kB - 1.75| "
       "%.2e / %.2e, |alpha - alpha0| %.3f deg / |alpha - alpha(end)| %.4f deg, cycle-mean |P - "
       "P_pf| %.3f / %.3f MW; alpha(end) - alpha0 = %.4f deg\n"
-      "  %ld steps (%.0f per cycle), %ld root events (%.1f per cycle), %ld reinits, %ld warm "
-      "restarts, %ld consistency solves, %.2f s wall (%.0f us per event incl. its steps)\n",
+      "  %ld steps (%.0f per cycle), %ld root events (%.1f per cycle), %ld reinits, %ld "
+      "consistency solves, %.2f s wall (%.0f us per event incl. its steps)\n",
       t_end, p0, t_settled, dkb[0], dkb[1], dalpha[0], dalpha[1], dp[0], dp[1], alpha_end - alpha0,
       st.steps, st.steps / cycles, st.root_events, st.root_events / cycles, st.reinits,
-      st.warm_restarts, st.consistency_solves, s.wall_s, 1e6 * s.wall_s / std::max(1L, st.root_events));
+      st.consistency_solves, s.wall_s, 1e6 * s.wall_s / std::max(1L, st.root_events));
   // Restarts: three phases x (gate pulse + current zero) x 2 half cycles, and two DFT banks,
   // per cycle; the six capacitor-voltage zeros (the firing guard's reference) stop IDA only.
-  // The six current zeros only hold the reactor currents and keep IDA's history (simulator.cpp,
-  // "Warm restarts"); the rest re-initialise IDA.
-  EXPECT_NEAR((st.reinits + st.warm_restarts) / cycles, 14.0, 0.2);
-  EXPECT_NEAR(st.warm_restarts / cycles, 6.0, 0.2);
+  EXPECT_NEAR(st.reinits / cycles, 14.0, 0.2);
   EXPECT_NEAR(st.root_events / cycles, 20.0, 0.2);
   // What is left of the start-up transient (rtol 1e-6; measured 9.3e-3, 0.094 deg, 0.76 MW,
   // largest over the first cycles): the periodic start leaves the harmonics of the rest of the
