@@ -50,8 +50,13 @@ Recorder::Recorder(const engine::System& system, const std::vector<std::string>&
   pick_ = select_signals(system.signal_names(), defaults ? default_signal_patterns() : patterns, "record.signals",
                          defaults);
   for (int j : pick_) ts_.names.push_back(system.signal_names()[j]);
-  // Only the components whose signals are recorded compute them at each record instant.
-  for (int j : pick_) owners_.push_back(system.signal_owner(j));
+  // Only the components whose signals are recorded compute them at each record instant, and
+  // only the recorded ones.
+  picked_.assign(system.signal_names().size(), 0);
+  for (int j : pick_) {
+    owners_.push_back(system.signal_owner(j));
+    picked_[j] = 1;
+  }
   std::sort(owners_.begin(), owners_.end());
   owners_.erase(std::unique(owners_.begin(), owners_.end()), owners_.end());
 }
@@ -59,7 +64,7 @@ Recorder::Recorder(const engine::System& system, const std::vector<std::string>&
 engine::Observer Recorder::observer() {
   engine::Observer o;
   o.record = [this](double t, const double* y, const double* yp) {
-    sys_.signals(t, y, yp, all_.data(), owners_);
+    sys_.signals(t, y, yp, all_.data(), owners_, picked_);
     row_.resize(pick_.size());
     for (size_t k = 0; k < pick_.size(); ++k) row_[k] = all_[pick_[k]];
     ++rows_;

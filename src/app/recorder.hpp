@@ -36,6 +36,7 @@ class Recorder {
   const engine::System& sys_;
   std::vector<int> pick_;
   std::vector<int> owners_;  // components owning a picked signal
+  std::vector<char> picked_;  // per system signal: recorded or not
   std::vector<double> all_, row_;
   io::TimeSeries ts_;
   io::CsvStream* stream_ = nullptr;

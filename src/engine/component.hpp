@@ -46,6 +46,9 @@ class Layout {
   friend class System;
 };
 
+// Whether a Component::picked_signals() call asks for the component's signal k (nullptr: all).
+inline bool signal_picked(const char* picked, int k) { return !picked || picked[k] != 0; }
+
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
 
 class Component {
@@ -117,6 +120,16 @@ class Component {
   // Signal names, full: "<kind>.<id>.<quantity>_<unit>".
   virtual void signal_names(std::vector<std::string>& /*names*/) const {}
   virtual void signals(double /*t*/, const double* /*y*/, const double* /*yp*/, double* /*out*/) const {}
+  // The same for the signals a caller picked: picked[k] != 0 for the k-th of this component's
+  // signal_names() that must be written (nullptr: all of them); the others may be left as they
+  // were. A recorder asks only for what it records, so a component whose signals cost unequally
+  // (a magnitude, a power, a frame transform) overrides this to compute only those and
+  // implements signals() as picked_signals(t, y, yp, nullptr, out); the values written are
+  // those signals() writes, bit for bit.
+  virtual void picked_signals(double t, const double* y, const double* yp, const char* /*picked*/,
+                              double* out) const {
+    signals(t, y, yp, out);
+  }
   // Names of the own variables in declaration order, for diagnostics.
   int first_var() const { return first_var_; }
   int num_vars() const { return num_vars_; }

@@ -254,9 +254,10 @@ std::string ResidualReport::str(int max_lines) const {
   return s;
 }
 
-void System::signals(double t, const double* y, const double* yp, double* out,
-                     const std::vector<int>& owners) const {
-  for (int c : owners) comps_[c]->signals(t, y, yp, out + signal_offset_[c]);
+void System::signals(double t, const double* y, const double* yp, double* out, const std::vector<int>& owners,
+                     const std::vector<char>& picked) const {
+  for (int c : owners)
+    comps_[c]->picked_signals(t, y, yp, picked.data() + signal_offset_[c], out + signal_offset_[c]);
 }
 
 int System::signal_owner(int signal) const {

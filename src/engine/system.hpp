@@ -86,8 +86,11 @@ class System {
   // Signals for the recorder.
   const std::vector<std::string>& signal_names() const { return signal_names_; }
   void signals(double t, const double* y, const double* yp, double* out) const;
-  // Only the signals of `owners` (component indices, from signal_owner), each at its place in out.
-  void signals(double t, const double* y, const double* yp, double* out, const std::vector<int>& owners) const;
+  // Only the signals of `owners` (component indices, from signal_owner), each at its place in out;
+  // of those, only the ones with picked[j] != 0 (j over signal_names()) need be computed
+  // (Component::picked_signals): the others in out are left as they were.
+  void signals(double t, const double* y, const double* yp, double* out, const std::vector<int>& owners,
+               const std::vector<char>& picked) const;
   int signal_owner(int signal) const;  // index of the component computing signal_names()[signal]
 
  private:

@@ -40,8 +40,9 @@ void EmtBus::signal_names(std::vector<std::string>& names) const {
   names.push_back(name() + ".v_pu");
 }
 
-void EmtBus::signals(double, const double* y, const double*, double* out) const {
+void EmtBus::picked_signals(double, const double* y, const double*, const char* picked, double* out) const {
   for (int p = 0; p < 3; ++p) out[p] = y[v_[p]];
+  if (!engine::signal_picked(picked, 3)) return;
   // Space-vector magnitude |v_alpha + j v_beta| (amplitude-invariant Clarke, as the terminal
   // voltage meter): the phasor |V| for balanced fundamental waveforms, with a 2f ripple of the
   // negative-sequence amplitude under unbalance.

@@ -28,7 +28,10 @@ class EmtBus : public EmtLinear {
   void connect(const engine::Layout& l) override;
   void initialise(double t0, double* y, double* yp) override;
   void signal_names(std::vector<std::string>& names) const override;
-  void signals(double t, const double* y, const double* yp, double* out) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override {
+    picked_signals(t, y, yp, nullptr, out);
+  }
+  void picked_signals(double t, const double* y, const double* yp, const char* picked, double* out) const override;
   const Phases& v() const { return v_; }
   bool capacitive() const { return capacitive_; }
 

@@ -267,19 +267,22 @@ void EmtLine::signal_names(std::vector<std::string>& names) const {
   names.push_back(name() + ".p_to_mw");
 }
 
-void EmtLine::signals(double, const double* y, const double* yp, double* out) const {
+void EmtLine::picked_signals(double, const double* y, const double* yp, const char* picked, double* out) const {
+  const auto want = [picked](int k) { return engine::signal_picked(picked, k); };
   const int n = data_.sections;
-  double p_from = 0, p_to = 0;
-  for (int p = 0; p < 3; ++p) {
-    const double i_from = end_current(p, false, y, yp), i_to = end_current(p, true, y, yp);
-    out[p] = i_from * i_base_ka_;
-    out[3 + p] = i_to * i_base_ka_;
-    p_from += y[node_[0][p]] * i_from;
-    p_to += y[node_[n][p]] * i_to;
+  // Each end's currents only when one of them or the end's power is asked for.
+  for (const bool to_end : {false, true}) {
+    const int o = to_end ? 3 : 0, power = to_end ? 7 : 6;
+    if (!(want(o) || want(o + 1) || want(o + 2) || want(power))) continue;
+    double pw = 0;
+    for (int p = 0; p < 3; ++p) {
+      const double i = end_current(p, to_end, y, yp);
+      out[o + p] = i * i_base_ka_;
+      pw += y[node_[to_end ? n : 0][p]] * i;
+    }
+    // Instantaneous three-phase power entering at the end: (2/3) S_base sum v i (emt_linear.hpp).
+    out[power] = 2.0 / 3.0 * s_base_ * pw;
   }
-  // Instantaneous three-phase power entering at each end: (2/3) S_base sum v i (emt_linear.hpp).
-  out[6] = 2.0 / 3.0 * s_base_ * p_from;
-  out[7] = 2.0 / 3.0 * s_base_ * p_to;
 }
 
 }  // namespace tcsim::grid

@@ -104,7 +104,10 @@ class EmtLine : public EmtLinear {
     v_from0_ = v_from, v_to0_ = v_to;
   }
   void signal_names(std::vector<std::string>& names) const override;
-  void signals(double t, const double* y, const double* yp, double* out) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override {
+    picked_signals(t, y, yp, nullptr, out);
+  }
+  void picked_signals(double t, const double* y, const double* yp, const char* picked, double* out) const override;
 
   // Breaker commands at t: open (each phase of the chosen ends opens at its own current zero
   // after t) or close (every open phase of those ends closes at t; its current is zero there, so

@@ -93,12 +93,13 @@ void FaultedLine::signal_names(std::vector<std::string>& names) const {
   for (const char* q : kBranchSignals) names.push_back(name() + q);
 }
 
-void FaultedLine::signals(double t, const double* y, const double* yp, double* out) const {
+void FaultedLine::picked_signals(double t, const double* y, const double* yp, const char* picked,
+                                 double* out) const {
   std::array<double, 6> x, f{};
   for (int j = 0; j < 6; ++j) x[j] = y[var_[j]];
   eval(t, x.data(), yp, f.data());
   if (!closed_) f = {};  // the dead node's holding conductance is no line flow
-  branch_end_signals({x[0], x[1]}, {x[4], x[5]}, {f[0], f[1]}, {f[4], f[5]}, s_base_mva_, out);
+  branch_end_signals({x[0], x[1]}, {x[4], x[5]}, {f[0], f[1]}, {f[4], f[5]}, s_base_mva_, picked, out);
 }
 
 }  // namespace tcsim::grid

@@ -80,7 +80,10 @@ class FaultedLine : public engine::Block<FaultedLine, 6, 6> {
   }
 
   void signal_names(std::vector<std::string>& names) const override;
-  void signals(double t, const double* y, const double* yp, double* out) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override {
+    picked_signals(t, y, yp, nullptr, out);
+  }
+  void picked_signals(double t, const double* y, const double* yp, const char* picked, double* out) const override;
 
  private:
   LineSplit split_;

@@ -14,10 +14,12 @@
 namespace tcsim::grid {
 
 // The recorded end quantities of a two-port series element, S = V conj(I) with I drawn from the
-// bus into it (power entering at each end), MW/Mvar: out = [p_mw, q_mvar, p_to_mw, q_to_mvar, i_pu].
+// bus into it (power entering at each end), MW/Mvar: out = [p_mw, q_mvar, p_to_mw, q_to_mvar, i_pu];
+// only those `picked` asks for (engine::signal_picked; nullptr: all), each end's power only when
+// one of its two is asked for, |I| only when i_pu is.
 inline const char* const kBranchSignals[] = {".p_mw", ".q_mvar", ".p_to_mw", ".q_to_mvar", ".i_pu"};
 void branch_end_signals(std::complex<double> vf, std::complex<double> vt, std::complex<double> i_from,
-                        std::complex<double> i_to, double s_base_mva, double* out);
+                        std::complex<double> i_to, double s_base_mva, const char* picked, double* out);
 
 class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
  public:
@@ -54,7 +56,10 @@ class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
   const std::string& to_bus() const { return to_id_; }
 
   void signal_names(std::vector<std::string>& names) const override;
-  void signals(double t, const double* y, const double* yp, double* out) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override {
+    picked_signals(t, y, yp, nullptr, out);
+  }
+  void picked_signals(double t, const double* y, const double* yp, const char* picked, double* out) const override;
 
  private:
   Branch branch_;

@@ -19,10 +19,10 @@ void PhasorBus::signal_names(std::vector<std::string>& names) const {
   names.push_back(name() + ".angle_deg");
 }
 
-void PhasorBus::signals(double, const double* y, const double*, double* out) const {
+void PhasorBus::picked_signals(double, const double* y, const double*, const char* picked, double* out) const {
   const double vr = y[var_[0]], vi = y[var_[1]];
-  out[0] = std::hypot(vr, vi);
-  out[1] = std::atan2(vi, vr) * 180.0 / M_PI;
+  if (engine::signal_picked(picked, 0)) out[0] = std::hypot(vr, vi);
+  if (engine::signal_picked(picked, 1)) out[1] = std::atan2(vi, vr) * 180.0 / M_PI;
 }
 
 }  // namespace tcsim::grid

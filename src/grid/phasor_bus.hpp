@@ -30,7 +30,10 @@ class PhasorBus : public engine::Block<PhasorBus, 2, 0> {
   template <class S>
   void eval(double, const S*, const S*, S*) const {}  // rows are filled by the devices
   void signal_names(std::vector<std::string>& names) const override;
-  void signals(double t, const double* y, const double* yp, double* out) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override {
+    picked_signals(t, y, yp, nullptr, out);
+  }
+  void picked_signals(double t, const double* y, const double* yp, const char* picked, double* out) const override;
   int vr_index() const { return var_[0]; }
 
  private:

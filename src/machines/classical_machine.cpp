@@ -66,18 +66,22 @@ void ClassicalMachine::signal_names(std::vector<std::string>& names) const {
   for (const char* q : {".delta_deg", ".omega_pu", ".p_mw", ".q_mvar", ".pe_pu", ".vt_pu"}) names.push_back(name() + q);
 }
 
-void ClassicalMachine::signals(double, const double* y, const double*, double* out) const {
+void ClassicalMachine::picked_signals(double, const double* y, const double*, const char* picked,
+                                      double* out) const {
+  const auto want = [picked](int k) { return engine::signal_picked(picked, k); };
   const double d = y[var_[delta]];
-  const cplx e = std::polar(e_mag_, d);
   const cplx v(y[var_[vr]], y[var_[vi]]);  // system base
-  const cplx i_m = (e - v / k_v_) * cplx(g_, b_);
-  const cplx s = v * std::conj(i_m * k_i_) * setup_.s_system_mva;
   out[0] = d * 180.0 / M_PI;
   out[1] = y[var_[omega]];
-  out[2] = s.real();
-  out[3] = s.imag();
-  out[4] = (e * std::conj(i_m)).real();
-  out[5] = std::abs(v) / k_v_;
+  if (want(2) || want(3) || want(4)) {
+    const cplx e = std::polar(e_mag_, d);
+    const cplx i_m = (e - v / k_v_) * cplx(g_, b_);
+    const cplx s = v * std::conj(i_m * k_i_) * setup_.s_system_mva;
+    out[2] = s.real();
+    out[3] = s.imag();
+    out[4] = (e * std::conj(i_m)).real();
+  }
+  if (want(5)) out[5] = std::abs(v) / k_v_;
 }
 
 }  // namespace tcsim::machines

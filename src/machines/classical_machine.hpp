@@ -62,7 +62,10 @@ class ClassicalMachine : public engine::Block<ClassicalMachine, 5, 4> {
   void initialise(double t0, double* y, double* yp) override;
 
   void signal_names(std::vector<std::string>& names) const override;
-  void signals(double t, const double* y, const double* yp, double* out) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override {
+    picked_signals(t, y, yp, nullptr, out);
+  }
+  void picked_signals(double t, const double* y, const double* yp, const char* picked, double* out) const override;
 
   template <class S>
   void eval(double, const S* x, const S* xp, S* f) const {

@@ -60,19 +60,25 @@ void ClassicalMachineEmt::signal_names(std::vector<std::string>& names) const {
     names.push_back(name() + q);
 }
 
-void ClassicalMachineEmt::signals(double t, const double* y, const double*, double* out) const {
+void ClassicalMachineEmt::picked_signals(double t, const double* y, const double*, const char* picked,
+                                         double* out) const {
+  const auto want = [picked](int k) { return engine::signal_picked(picked, k); };
   const double d = y[var_[delta]], w = y[var_[omega]], id = y[var_[i_d]], iq = y[var_[i_q]];
-  const double vp[3] = {y[var_[va]], y[var_[vb]], y[var_[vc]]};
-  const model::Dq0<double> v = term_.to_dq(t, d, vp);
-  // Instantaneous power of the amplitude-invariant Park frame (SyncMachine's signals).
   out[0] = d * 180.0 / M_PI;
   out[1] = w;
-  out[2] = (v.d * id + v.q * iq) * k_i_ * setup_.s_system_mva;
-  out[3] = (v.q * id - v.d * iq) * k_i_ * setup_.s_system_mva;
+  if (want(2) || want(3) || want(5)) {
+    const double vp[3] = {y[var_[va]], y[var_[vb]], y[var_[vc]]};
+    const model::Dq0<double> v = term_.to_dq(t, d, vp);
+    // Instantaneous power of the amplitude-invariant Park frame (SyncMachine's signals).
+    out[2] = (v.d * id + v.q * iq) * k_i_ * setup_.s_system_mva;
+    out[3] = (v.q * id - v.d * iq) * k_i_ * setup_.s_system_mva;
+    out[5] = std::hypot(v.d, v.q) / k_v_;
+  }
   out[4] = w * (psi_d_p_ * iq - psi_q_p_ * id);  // air-gap power ω T_e
-  out[5] = std::hypot(v.d, v.q) / k_v_;
-  const auto i_abc = term_.to_abc(t, d, id, iq, 0.0);
-  for (int k = 0; k < 3; ++k) out[6 + k] = i_abc[k];
+  if (want(6) || want(7) || want(8)) {
+    const auto i_abc = term_.to_abc(t, d, id, iq, 0.0);
+    for (int k = 0; k < 3; ++k) out[6 + k] = i_abc[k];
+  }
 }
 
 }  // namespace tcsim::machines

@@ -46,7 +46,10 @@ class ClassicalMachineEmt : public engine::Block<ClassicalMachineEmt, 8, 7> {
   void set_terminal_rotation(double r) { term_.set_rotation(r); }
 
   void signal_names(std::vector<std::string>& names) const override;
-  void signals(double t, const double* y, const double* yp, double* out) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override {
+    picked_signals(t, y, yp, nullptr, out);
+  }
+  void picked_signals(double t, const double* y, const double* yp, const char* picked, double* out) const override;
 
   // Local variables: delta, omega, i_d, i_q (own), pm, v_a, v_b, v_c (ports); the last three
   // equations are the bus rows.

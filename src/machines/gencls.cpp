@@ -43,9 +43,9 @@ void Gencls::signal_names(std::vector<std::string>& names) const {
   PsseMachineInterface::common_signal_names(name(), names);
 }
 
-void Gencls::signals(double, const double* y, const double*, double* out) const {
+void Gencls::picked_signals(double, const double* y, const double*, const char* picked, double* out) const {
   io_.common_signals(y[var_[delta]], y[var_[omega]], {y[var_[vr]], y[var_[vi]]},
-                     {y[var_[ir]], y[var_[ii]]}, out);
+                     {y[var_[ir]], y[var_[ii]]}, picked, out);
 }
 
 }  // namespace tcsim::machines

@@ -105,8 +105,8 @@ void Genrou::signal_names(std::vector<std::string>& names) const {
   field_machine_signal_names(name(), names);
 }
 
-void Genrou::signals(double, const double* y, const double*, double* out) const {
-  field_machine_signals<Genrou>(io_, var_, y, out);
+void Genrou::picked_signals(double, const double* y, const double*, const char* picked, double* out) const {
+  field_machine_signals<Genrou>(io_, var_, y, picked, out);
 }
 
 }  // namespace tcsim::machines

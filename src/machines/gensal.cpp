@@ -91,8 +91,8 @@ void Gensal::signal_names(std::vector<std::string>& names) const {
   field_machine_signal_names(name(), names);
 }
 
-void Gensal::signals(double, const double* y, const double*, double* out) const {
-  field_machine_signals<Gensal>(io_, var_, y, out);
+void Gensal::picked_signals(double, const double* y, const double*, const char* picked, double* out) const {
+  field_machine_signals<Gensal>(io_, var_, y, picked, out);
 }
 
 }  // namespace tcsim::machines

@@ -35,14 +35,17 @@ void PsseMachineInterface::common_signal_names(const std::string& prefix,
 }
 
 void PsseMachineInterface::common_signals(double delta, double omega, cplx v_bus, cplx i_machine,
-                                          double* out) const {
-  const cplx s = v_bus * std::conj(i_machine * k_i_) * s_system_;
+                                          const char* picked, double* out) const {
+  using engine::signal_picked;
   out[0] = delta * 180.0 / M_PI;
   out[1] = omega;
-  out[2] = s.real();
-  out[3] = s.imag();
-  out[4] = (v_bus / k_v_ * std::conj(i_machine)).real();  // PELEC, machine base
-  out[5] = std::abs(v_bus) / k_v_;
+  if (signal_picked(picked, 2) || signal_picked(picked, 3)) {
+    const cplx s = v_bus * std::conj(i_machine * k_i_) * s_system_;
+    out[2] = s.real();
+    out[3] = s.imag();
+  }
+  if (signal_picked(picked, 4)) out[4] = (v_bus / k_v_ * std::conj(i_machine)).real();  // PELEC, machine base
+  if (signal_picked(picked, 5)) out[5] = std::abs(v_bus) / k_v_;
 }
 
 }  // namespace tcsim::machines

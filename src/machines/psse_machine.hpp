@@ -98,10 +98,11 @@ class PsseMachineInterface {
   double omega_base() const { return wb_; }
 
   // Signals shared by the three (names as SyncMachine's so comparisons work): delta_deg,
-  // omega_pu, p_mw, q_mvar, pe_pu (PELEC), vt_pu. `out` receives 6 values.
+  // omega_pu, p_mw, q_mvar, pe_pu (PELEC), vt_pu. `out` receives the 6 values, or those of them
+  // `picked` asks for (engine::Component::picked_signals).
   static void common_signal_names(const std::string& prefix, std::vector<std::string>& names);
   void common_signals(double delta, double omega, std::complex<double> v_bus,
-                      std::complex<double> i_machine, double* out) const;
+                      std::complex<double> i_machine, const char* picked, double* out) const;
 
  private:
   double k_v_ = 1, k_i_ = 1, wb_ = 0;
@@ -146,9 +147,10 @@ inline void field_machine_signal_names(const std::string& name, std::vector<std:
   for (const char* q : {".efd_pu", ".ifd_pu"}) names.push_back(name + q);
 }
 template <class M, class VarIndex>
-void field_machine_signals(const PsseMachineInterface& io, const VarIndex& var, const double* y, double* out) {
+void field_machine_signals(const PsseMachineInterface& io, const VarIndex& var, const double* y, const char* picked,
+                           double* out) {
   io.common_signals(y[var[M::delta]], y[var[M::omega]], {y[var[M::vr]], y[var[M::vi]]},
-                    {y[var[M::ir]], y[var[M::ii]]}, out);
+                    {y[var[M::ir]], y[var[M::ii]]}, picked, out);
   out[6] = y[var[M::efd]];
   out[7] = y[var[M::xadifd]];
 }

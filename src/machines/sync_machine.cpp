@@ -200,20 +200,24 @@ void SynchronousMachine<Terminal>::signal_names(std::vector<std::string>& names)
 }
 
 template <class Terminal>
-void SynchronousMachine<Terminal>::signals(double t, const double* y, const double*, double* out) const {
+void SynchronousMachine<Terminal>::picked_signals(double t, const double* y, const double*, const char* picked,
+                                                  double* out) const {
+  const auto want = [picked](int k) { return engine::signal_picked(picked, k); };
   const Currents c = currents(y);
   const double d = y[var_[delta]], w = y[var_[omega]];
   double v_port[Terminal::kPorts];
   for (int k = 0; k < Terminal::kPorts; ++k) v_port[k] = y[var_[term + k]];
   if constexpr (Terminal::kFormulation == Formulation::Phasor) {
     const cplx v(v_port[0], v_port[1]);  // system base
-    // Injection in the network frame, converted to the system base (see header).
-    const cplx i = cplx(c.i_d, c.i_q) * cplx(std::sin(d), -std::cos(d)) * k_i_;
-    const cplx s = v * std::conj(i) * setup_.s_system_mva;
-    out[2] = s.real();
-    out[3] = s.imag();
-    out[6] = std::abs(v) / k_v_;
-  } else {
+    if (want(2) || want(3)) {
+      // Injection in the network frame, converted to the system base (see header).
+      const cplx i = cplx(c.i_d, c.i_q) * cplx(std::sin(d), -std::cos(d)) * k_i_;
+      const cplx s = v * std::conj(i) * setup_.s_system_mva;
+      out[2] = s.real();
+      out[3] = s.imag();
+    }
+    if (want(6)) out[6] = std::abs(v) / k_v_;
+  } else if (want(2) || want(3) || want(6)) {
     // Instantaneous power of the amplitude-invariant Park frame, p = v_d i_d + v_q i_q + 2 v_0 i_0
     // (Kundur eq. 3.80 in per unit), q = v_q i_d − v_d i_q; |v| = |v_d + j v_q|: for balanced
     // fundamental-frequency waveforms these are the phasor values, otherwise they carry the
@@ -229,7 +233,7 @@ void SynchronousMachine<Terminal>::signals(double t, const double* y, const doub
   out[4] = (form_ == Formulation::Phasor ? 1.0 : w) * c.T_e;
   out[5] = y[var_[efd]];
   out[7] = fp_.L_adu * c.i_fd;  // exciter base (X_ad i_fd): equals E_fd in steady state
-  if (form_ == Formulation::Emt) {
+  if (form_ == Formulation::Emt && (want(8) || want(9) || want(10))) {
     if constexpr (Terminal::kFormulation == Formulation::Emt) {
       const auto i_abc = term_.to_abc(t, d, c.i_d, c.i_q, c.i_0);
       for (int k = 0; k < 3; ++k) out[8 + k] = i_abc[k];

@@ -119,7 +119,10 @@ class SynchronousMachine : public engine::Block<SynchronousMachine<Terminal>, 13
   bool settle_modes(double t, const double* y, const double* yp) override;
 
   void signal_names(std::vector<std::string>& names) const override;
-  void signals(double t, const double* y, const double* yp, double* out) const override;
+  void signals(double t, const double* y, const double* yp, double* out) const override {
+    picked_signals(t, y, yp, nullptr, out);
+  }
+  void picked_signals(double t, const double* y, const double* yp, const char* picked, double* out) const override;
 
   template <class S>
   void eval(double t, const S* x, const S* xp, S* f) const;
