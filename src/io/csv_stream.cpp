@@ -2,18 +2,20 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <condition_variable>
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
+#include <system_error>
+#include <thread>
 
 namespace tcsim::io {
-
-namespace {
-constexpr std::size_t kFlushBytes = 1u << 20;
-}
 
 void CsvStream::append_header(std::string& out, const std::vector<std::string>& names) {
   out += "t";
@@ -163,36 +165,116 @@ void CsvStream::append_row(std::string& out, double t, const double* values, std
   out.resize(at + static_cast<std::size_t>(o - begin));
 }
 
+// What the caller and the writer thread share, under `m`.
+struct CsvStream::Writer {
+  std::mutex m;
+  std::condition_variable to_write;  // a chunk queued, or the end
+  std::condition_variable room;      // the queue has room again
+  std::deque<std::vector<double>> queue;
+  std::vector<std::vector<double>> spare;  // written chunks, for the caller to fill again
+  bool closing = false;                    // no more chunks come
+  bool drop = false;                       // abandoned: what is queued is not written
+  std::thread thread;
+};
+
 CsvStream::CsvStream(std::string path, const std::vector<std::string>& names)
-    : path_(std::move(path)), tmp_(path_ + ".tmp") {
+    : path_(std::move(path)), tmp_(path_ + ".tmp"), width_(names.size() + 1) {
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (!file_) throw std::runtime_error(fmt::format("{}: cannot open for writing", tmp_));
-  buf_.reserve(kFlushBytes + 4096);
-  append_header(buf_, names);
+  std::string header;
+  append_header(header, names);
+  if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) failed_ = true;
+  chunk_.reserve(std::max(kChunkValues, width_));
+  writer_ = std::make_unique<Writer>();
+  try {
+    writer_->thread = std::thread([this] { write_chunks(); });
+  } catch (const std::system_error& e) {
+    std::fclose(file_);
+    file_ = nullptr;
+    std::error_code ec;
+    std::filesystem::remove(tmp_, ec);
+    throw std::runtime_error(fmt::format("{}: cannot start the writer thread: {}", tmp_, e.what()));
+  }
 }
 
 CsvStream::~CsvStream() {
+  stop_writer(true);
   if (!file_) return;
   std::fclose(file_);
   std::error_code ec;
   std::filesystem::remove(tmp_, ec);  // abandoned: no half-written result left behind
 }
 
-void CsvStream::flush() {
-  if (buf_.empty()) return;
-  if (std::fwrite(buf_.data(), 1, buf_.size(), file_) != buf_.size()) failed_ = true;
-  buf_.clear();
+void CsvStream::row(double t, const double* values, std::size_t n) {
+  if (!file_) throw std::invalid_argument(fmt::format("{}: a row after commit", path_));
+  if (n + 1 != width_)
+    throw std::invalid_argument(fmt::format("{}: a row of {} values for {} columns", path_, n, width_ - 1));
+  chunk_.push_back(t);
+  chunk_.insert(chunk_.end(), values, values + n);
+  ++rows_;
+  if (chunk_.size() + width_ > chunk_.capacity()) hand_over();  // no room for another row
 }
 
-void CsvStream::row(double t, const double* values, std::size_t n) {
-  append_row(buf_, t, values, n);
-  ++rows_;
-  if (buf_.size() >= kFlushBytes) flush();
+void CsvStream::hand_over() {
+  std::vector<double> next;
+  {
+    std::unique_lock lock(writer_->m);
+    writer_->room.wait(lock, [&] { return writer_->queue.size() < kMaxQueued; });
+    writer_->queue.push_back(std::move(chunk_));
+    if (!writer_->spare.empty()) {
+      next = std::move(writer_->spare.back());
+      writer_->spare.pop_back();
+    }
+  }
+  writer_->to_write.notify_one();
+  chunk_ = std::move(next);
+  chunk_.clear();
+  chunk_.reserve(std::max(kChunkValues, width_));  // allocates only until chunks come back
+}
+
+void CsvStream::write_chunks() {
+  std::string text;
+  std::vector<double> chunk;
+  for (;;) {
+    {
+      std::unique_lock lock(writer_->m);
+      if (chunk.capacity() > 0) {
+        chunk.clear();
+        writer_->spare.push_back(std::move(chunk));
+      }
+      writer_->to_write.wait(lock, [&] { return !writer_->queue.empty() || writer_->closing; });
+      if (writer_->queue.empty() || writer_->drop) return;
+      chunk = std::move(writer_->queue.front());
+      writer_->queue.pop_front();
+    }
+    writer_->room.notify_one();
+    if (failed_) continue;  // the file is lost already; keep taking chunks so row() never waits
+    try {
+      text.clear();
+      for (std::size_t at = 0; at < chunk.size(); at += width_)
+        append_row(text, chunk[at], chunk.data() + at + 1, width_ - 1);
+      if (std::fwrite(text.data(), 1, text.size(), file_) != text.size()) failed_ = true;
+    } catch (...) {  // no memory for the text: reported by commit() as a failed write
+      failed_ = true;
+    }
+  }
+}
+
+void CsvStream::stop_writer(bool drop) {
+  if (!writer_ || !writer_->thread.joinable()) return;
+  {
+    std::lock_guard lock(writer_->m);
+    writer_->closing = true;
+    writer_->drop = drop;
+  }
+  writer_->to_write.notify_one();
+  writer_->thread.join();
 }
 
 void CsvStream::commit() {
   if (!file_) throw std::runtime_error(fmt::format("{}: already committed", path_));
-  flush();
+  if (!chunk_.empty()) hand_over();
+  stop_writer(false);
   const bool ok = !failed_ && std::fflush(file_) == 0;
   std::fclose(file_);
   file_ = nullptr;

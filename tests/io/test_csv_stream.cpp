@@ -1,5 +1,6 @@
-// CsvStream: the streamed file is byte for byte the in-memory writer's, appears under its name
-// only when committed, and an abandoned stream leaves nothing behind.
+// CsvStream: the streamed file (its numbers formatted on the writer thread, chunk by chunk) is
+// byte for byte the in-memory writer's, appears under its name only when committed, reports a
+// failed write, and an abandoned stream leaves nothing behind.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -33,8 +34,8 @@ std::string scratch(const std::string& name) {
   return d.string();
 }
 
-// Enough rows to cross the stream's 1 MiB flush several times, with values that need all ten
-// significant digits and some that do not.
+// Enough rows to cross many of the stream's chunks (and megabytes of text), with values that need
+// all ten significant digits and some that do not.
 TimeSeries sample_series() {
   TimeSeries ts;
   ts.names = {"gen.G1.delta_deg", "bus.7.va_pu", "tcsc.T1.vca_kv"};
@@ -58,11 +59,75 @@ TEST(CsvStream, StreamedFileEqualsTheInMemoryWriter) {
   EXPECT_EQ(s.rows(), 60000);
   EXPECT_FALSE(fs::exists(d + "/stream.csv.tmp"));
   const std::string a = slurp(d + "/memory.csv"), b = slurp(d + "/stream.csv");
-  EXPECT_GT(a.size(), 2u << 20);  // crossed the 1 MiB flush twice
+  EXPECT_GT(a.size(), 2u << 20);
+  EXPECT_GT(ts.t.size() * 4, 10 * CsvStream::kChunkValues);  // ten chunks and more
   EXPECT_TRUE(a == b);
   const TimeSeries back = read_csv(d + "/stream.csv");
   ASSERT_EQ(back.t.size(), ts.t.size());
   EXPECT_NEAR(back.rows[12345][1], ts.rows[12345][1], 1e-9);  // %.10g
+}
+
+// Rows as wide as the NPCC recording (303 signals) and wider than a whole chunk, many chunks
+// handed to the writer thread and a last one partly filled; and a stream of no rows.
+TEST(CsvStream, ChunkedRowsOfAnyWidthAreTheInMemoryText) {
+  const std::string d = scratch("widths");
+  for (const std::size_t width : {std::size_t{1}, std::size_t{303}, CsvStream::kChunkValues - 1,
+                                  CsvStream::kChunkValues, CsvStream::kChunkValues + 5}) {
+    for (const int rows : {0, 1, 7, 2500}) {
+      if (width > 1000 && rows > 7) continue;
+      TimeSeries ts;
+      for (std::size_t j = 0; j < width; ++j) ts.names.push_back("s" + std::to_string(j));
+      for (int k = 0; k < rows; ++k) {
+        std::vector<double> v(width);
+        for (std::size_t j = 0; j < width; ++j) v[j] = std::sin(0.001 * k * (j + 1)) * std::pow(10.0, j % 9 - 4);
+        ts.add_row(0.01 * k, v);
+      }
+      write_csv(ts, d + "/memory.csv");
+      CsvStream s(d + "/stream.csv", ts.names);
+      for (int k = 0; k < rows; ++k) s.row(ts.t[k], ts.rows[k].data(), width);
+      s.commit();
+      EXPECT_TRUE(slurp(d + "/memory.csv") == slurp(d + "/stream.csv")) << width << " x " << rows;
+    }
+  }
+}
+
+// A write that fails on the writer thread (the device is full) is commit()'s error, and neither
+// the temporary nor the final file is left.
+TEST(CsvStream, AFailedWriteIsReportedByCommit) {
+  const std::string d = scratch("full");
+  fs::create_symlink("/dev/full", d + "/timeseries.csv.tmp");
+  CsvStream s(d + "/timeseries.csv", {"a", "b"});
+  const double v[2] = {1.5, -2.25};
+  for (int k = 0; k < 100000; ++k) s.row(k * 1e-3, v, 2);  // several chunks, each write fails
+  try {
+    s.commit();
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(d + "/timeseries.csv.tmp: write failed"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_empty(d));
+}
+
+TEST(CsvStream, ARowOfTheWrongWidthIsRefused) {
+  const std::string d = scratch("width");
+  CsvStream s(d + "/timeseries.csv", {"a", "b"});
+  const double v[3] = {1, 2, 3};
+  EXPECT_THROW(s.row(0, v, 3), std::invalid_argument);
+  s.row(0, v, 2);
+  s.commit();
+  EXPECT_EQ(slurp(d + "/timeseries.csv"), "t,a,b\n0,1,2\n");
+  EXPECT_THROW(s.row(0, v, 2), std::invalid_argument);  // after commit
+}
+
+// Abandoned with chunks still queued for the writer: nothing is left, and it does not hang.
+TEST(CsvStream, AnAbandonedLongStreamLeavesNoFile) {
+  const std::string d = scratch("abandoned_long");
+  {
+    CsvStream s(d + "/timeseries.csv", {"x", "y", "z"});
+    const double v[3] = {0.123456789, -98765.4321, 1e-7};
+    for (int k = 0; k < 200000; ++k) s.row(k * 1e-4, v, 3);
+  }
+  EXPECT_TRUE(fs::is_empty(d));
 }
 
 TEST(CsvStream, AnAbandonedStreamLeavesNoFile) {
