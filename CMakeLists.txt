@@ -69,9 +69,16 @@ set_property(SOURCE src/engine/serial_vector_ops.cpp APPEND PROPERTY COMPILE_OPT
 # `tcsim plot` runs tools/plot_run.py from the source tree it was built from.
 set_property(SOURCE src/app/plot_run.cpp APPEND PROPERTY COMPILE_DEFINITIONS TCSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The MPI calls are a module (tcsim_mpi.so beside tcsim) that `tcsim batch` loads only under
+# mpirun (app/batch_mpi.hpp): linking Open MPI into tcsim cost every process 8.5 ms at start.
 if(TCSIM_WITH_MPI)
-  target_link_libraries(tcsim_app PUBLIC MPI::MPI_CXX)
+  add_library(tcsim_mpi MODULE src/mpi/batch_mpi_module.cpp)
+  target_include_directories(tcsim_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_options(tcsim_mpi PRIVATE ${TCSIM_WARNINGS})
+  target_link_libraries(tcsim_mpi PRIVATE MPI::MPI_CXX)
+  set_target_properties(tcsim_mpi PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_compile_definitions(tcsim_app PRIVATE TCSIM_WITH_MPI)
+  target_link_libraries(tcsim_app PUBLIC ${CMAKE_DL_LIBS})
 endif()
 add_library(tcsim_core INTERFACE)
 target_link_libraries(tcsim_core INTERFACE tcsim_app)
@@ -80,6 +87,9 @@ add_executable(tcsim src/app/main.cpp)
 target_compile_options(tcsim PRIVATE ${TCSIM_WARNINGS})
 target_link_libraries(tcsim PRIVATE tcsim_core CLI11::CLI11)
 set_target_properties(tcsim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(TCSIM_WITH_MPI)
+  add_dependencies(tcsim tcsim_mpi)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

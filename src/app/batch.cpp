@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -305,7 +306,14 @@ std::string comparison_csv(const LoadedBatch& b, const std::vector<RunRow>& rows
 }
 
 int batch_job(const BatchOptions& o) {
-  MpiWorld world;
+  std::unique_ptr<MpiWorld> started;
+  try {
+    started = std::make_unique<MpiWorld>();
+  } catch (const std::runtime_error& e) {  // under mpirun without its MPI module
+    fmt::print(stderr, "error: batch: {}\n", e.what());
+    return kInternalError;
+  }
+  const MpiWorld& world = *started;
   const bool root = world.rank() == 0;
   LoadedBatch b;
   try {

@@ -1,10 +1,13 @@
 #include "app/batch_mpi.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 #ifdef TCSIM_WITH_MPI
-#include <mpi.h>
+#include <dlfcn.h>
 #endif
 
 namespace tcsim::app {
@@ -12,66 +15,52 @@ namespace tcsim::app {
 #ifdef TCSIM_WITH_MPI
 
 namespace {
+
 bool launched_by_mpirun() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
     if (std::getenv(v)) return true;
   return false;
 }
+
+std::string module_path() {
+  if (const char* p = std::getenv("TCSIM_MPI_MODULE"); p && *p) return p;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return (ec ? std::filesystem::path("tcsim_mpi.so") : exe.parent_path() / "tcsim_mpi.so").string();
+}
+
 }  // namespace
 
 MpiWorld::MpiWorld() {
-  int initialised = 0;
-  MPI_Initialized(&initialised);
-  if (initialised || !launched_by_mpirun()) return;
-  int provided = 0;
-  if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
-    throw std::runtime_error("MPI_Init_thread failed");
-  active_ = true;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
-}
-
-MpiWorld::~MpiWorld() {
-  if (active_) MPI_Finalize();
-}
-
-std::vector<std::string> MpiWorld::gather(const std::string& mine) const {
-  if (!active_) return {mine};
-  int n = static_cast<int>(mine.size());
-  std::vector<int> sizes(rank_ == 0 ? size_ : 0), offsets(sizes.size());
-  MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::string all;
-  if (rank_ == 0) {
-    int total = 0;
-    for (int r = 0; r < size_; ++r) offsets[r] = total, total += sizes[r];
-    all.resize(static_cast<std::size_t>(total));
-  }
-  MPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0,
-              MPI_COMM_WORLD);
-  std::vector<std::string> out;
-  for (int r = 0; r < static_cast<int>(sizes.size()); ++r)
-    out.push_back(all.substr(offsets[r], sizes[r]));
-  return out;
-}
-
-int MpiWorld::max_all(int value) const {
-  if (!active_) return value;
-  int out = value;
-  MPI_Allreduce(&value, &out, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  return out;
+  if (!launched_by_mpirun()) return;
+  const std::string path = module_path();
+  // RTLD_GLOBAL: Open MPI's own plugins, which it dlopen()s at MPI_Init, resolve their symbols
+  // against libmpi and open-pal loaded here. The module stays loaded for the process's life.
+  void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
+  if (!module)
+    throw std::runtime_error(fmt::format("running over MPI (started by mpirun) needs the MPI module {}: {}",
+                                         path, dlerror()));
+  const auto entry = reinterpret_cast<MpiModuleEntry>(dlsym(module, kMpiModuleEntry));
+  if (!entry) throw std::runtime_error(fmt::format("{}: no {}: {}", path, kMpiModuleEntry, dlerror()));
+  comm_.reset(entry());
+  rank_ = comm_->rank();
+  size_ = comm_->size();
 }
 
 #else  // a world of one rank
 
 MpiWorld::MpiWorld() = default;
-MpiWorld::~MpiWorld() = default;
-std::vector<std::string> MpiWorld::gather(const std::string& mine) const {
-  return {mine};
-}
-int MpiWorld::max_all(int value) const {
-  return value;
-}
 
 #endif
+
+MpiWorld::~MpiWorld() = default;
+
+std::vector<std::string> MpiWorld::gather(const std::string& mine) const {
+  return comm_ ? comm_->gather(mine) : std::vector<std::string>{mine};
+}
+
+int MpiWorld::max_all(int value) const {
+  return comm_ ? comm_->max_all(value) : value;
+}
 
 }  // namespace tcsim::app

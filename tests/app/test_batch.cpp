@@ -261,6 +261,45 @@ TEST(Batch, MpiRanksGiveTheThreadedTable) {
 #endif
 }
 
+// Open MPI is loaded only by `tcsim batch` under mpirun, from the module beside tcsim: the
+// executable links no MPI library (its start does not pay for one), the module does.
+TEST(Batch, OnlyTheMpiModuleLinksMpi) {
+#ifndef TCSIM_MPIEXEC
+  GTEST_SKIP() << "built without MPI (TCSIM_WITH_MPI=OFF)";
+#else
+  const std::string d = fresh_dir("batch_mpi_libs");
+  fs::create_directories(d);
+  const std::string module = fs::path(TCSIM_BIN).parent_path() / "tcsim_mpi.so";
+  ASSERT_TRUE(fs::exists(module)) << module;
+  // What the dynamic loader maps at start (ldd's own mechanism), for each.
+  ASSERT_EQ(std::system(("LD_TRACE_LOADED_OBJECTS=1 " + std::string(TCSIM_BIN) + " >" + d + "/exe.txt").c_str()), 0);
+  ASSERT_EQ(std::system(("ldd " + module + " >" + d + "/module.txt").c_str()), 0);
+  EXPECT_EQ(slurp(d + "/exe.txt").find("libmpi"), std::string::npos) << slurp(d + "/exe.txt");
+  EXPECT_NE(slurp(d + "/module.txt").find("libmpi"), std::string::npos) << slurp(d + "/module.txt");
+#endif
+}
+
+// Started by an MPI launcher but without the module: a clear error naming it, no runs.
+TEST(Batch, UnderMpirunWithoutItsModuleIsAClearError) {
+#ifndef TCSIM_MPIEXEC
+  GTEST_SKIP() << "built without MPI (TCSIM_WITH_MPI=OFF)";
+#else
+  const std::string d = fresh_dir("batch_mpi_no_module");
+  fs::create_directories(d);
+  const std::string cmd = "OMPI_COMM_WORLD_SIZE=1 TCSIM_MPI_MODULE=" + d + "/missing/tcsim_mpi.so " +
+                          TCSIM_BIN + " batch " + kSmall + " --out " + d + "/out >" + d + "/log 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), app::kInternalError);
+  const std::string log = slurp(d + "/log");
+  EXPECT_NE(log.find("error: batch: running over MPI (started by mpirun) needs the MPI module " + d +
+                     "/missing/tcsim_mpi.so: "),
+            std::string::npos)
+      << log;
+  EXPECT_FALSE(fs::exists(d + "/out/comparison.csv"));
+#endif
+}
+
 // A row survives its text form (run dirs, MPI messages) exactly, and the table quotes per
 // RFC 4180 and aligns metric columns across rows that have different ones.
 TEST(Batch, RowsRoundTripAndTableColumnsAlign) {
