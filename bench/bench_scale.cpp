@@ -86,6 +86,36 @@
 // include valgrind's count of `rep stosb` per byte (memset of the residual and Jacobian arrays,
 // 75 M), which costs far less time than it counts.
 //
+// Recording and process start (branch npcc3, from main 9794b7b; callgrind of `tcsim run
+// cases/psse/npcc_fault.yaml` with --separate-threads=yes, instructions): only the recorded
+// signals are computed (engine::Component::picked_signals: the lines' |I| and to-end power,
+// the machines' P, Q, |V| go when only their p_mw or angles are recorded), the CSV numbers are
+// formatted on a writer thread (io::CsvStream), and tcsim links no MPI library (`tcsim batch`
+// loads the module tcsim_mpi.so under mpirun only). Files byte for byte those before (CSV and
+// case.resolved.yaml of npcc_fault, kundur_fault, three-area A phasor and EMT 0.3 s; every
+// signal recorded of A, A EMT and NPCC).
+//
+//   |                                                  | main 9794b7b | npcc3        |
+//   |--------------------------------------------------|--------------|--------------|
+//   | whole process, all threads                       | 1 528 M      | 1 506 M      |
+//   | the integration thread (what the wall time waits for) | 1 528 M | 1 419 M      |
+//   |   recording: signals / CSV numbers               | 61 / 88 M    | 43 / 0.4 M   |
+//   | the writer thread (CSV numbers, writes)          | -            | 87 M         |
+//   | bare `tcsim --help` / shared libraries loaded    | 8.3 M / 26   | 4.9 M / 17   |
+//   | `tcsim run`, wall (CPU), median of 15 interleaved, 01:37, load 1.5 | 178 (170) ms | 168 (163) ms |
+//   | bare `tcsim --help`, the same                    | 16.1 (15.3) ms | 11.5 (10.8) ms |
+//   | BM_ScaleRun/2 wall (its thread's CPU), median of 5 interleaved, 01:54, load 1.5-1.9 | 199 (199) ms | 192 (171) ms |
+//   | BM_ScaleFault/2 wall, the same                   | 151 ms       | 150 ms       |
+//
+// At that load (another engineer compiling or testing on one of the two cores) the writer thread
+// shares a core with the integration, so the wall time gains less than the integration thread's
+// CPU time (-13 %). What remains of the process beside the integration proper (IDASolve 1 183 M,
+// the restarts 99 M, IDAGetDky's record-instant interpolation 17 M): loading 45 M, build and
+// power flow 16 M, the recorded signals 43 M (206 lines' p_mw at 1 083 instants, ~160
+// instructions each: both ends' currents and the complex product), and the process start, 9-11
+// ms, 5 of which any dynamically linked C++ program takes here (libstdc++'s relocations). The
+// 100x goal for the whole process needs the integration itself about 40 % faster.
+//
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
 
