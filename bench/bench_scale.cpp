@@ -88,8 +88,8 @@
 //
 // Recording and process start (branch npcc3, from main 9794b7b; callgrind of `tcsim run
 // cases/psse/npcc_fault.yaml` with --separate-threads=yes, instructions): only the recorded
-// signals are computed (engine::Component::picked_signals: the lines' |I| and to-end power,
-// the machines' P, Q, |V| go when only their p_mw or angles are recorded), the CSV numbers are
+// signals are computed (engine::Component::picked_signals: the lines' |I| and to-end current and
+// power, the machines' P, Q, |V| go when only their p_mw or angles are recorded), the CSV numbers are
 // formatted on a writer thread (io::CsvStream), and tcsim links no MPI library (`tcsim batch`
 // loads the module tcsim_mpi.so under mpirun only). Files byte for byte those before (CSV and
 // case.resolved.yaml of npcc_fault, kundur_fault, three-area A phasor and EMT 0.3 s; every
@@ -97,9 +97,9 @@
 //
 //   |                                                  | main 9794b7b | npcc3        |
 //   |--------------------------------------------------|--------------|--------------|
-//   | whole process, all threads                       | 1 528 M      | 1 506 M      |
-//   | the integration thread (what the wall time waits for) | 1 528 M | 1 419 M      |
-//   |   recording: signals / CSV numbers               | 61 / 88 M    | 43 / 0.4 M   |
+//   | whole process, all threads                       | 1 528 M      | 1 497 M      |
+//   | the integration thread (what the wall time waits for) | 1 528 M | 1 410 M      |
+//   |   recording: signals / CSV numbers               | 61 / 88 M    | 34 / 0.4 M   |
 //   | the writer thread (CSV numbers, writes)          | -            | 87 M         |
 //   | bare `tcsim --help` / shared libraries loaded    | 8.3 M / 26   | 4.9 M / 17   |
 //   | `tcsim run`, wall (CPU), median of 15 interleaved, 01:37, load 1.5 | 178 (170) ms | 168 (163) ms |
@@ -111,8 +111,8 @@
 // shares a core with the integration, so the wall time gains less than the integration thread's
 // CPU time (-13 %). What remains of the process beside the integration proper (IDASolve 1 183 M,
 // the restarts 99 M, IDAGetDky's record-instant interpolation 17 M): loading 45 M, build and
-// power flow 16 M, the recorded signals 43 M (206 lines' p_mw at 1 083 instants, ~160
-// instructions each: both ends' currents and the complex product), and the process start, 9-11
+// power flow 16 M, the recorded signals 34 M (206 lines' p_mw at 1 083 instants, ~120
+// instructions each: the from end's current and the complex product), and the process start, 9-11
 // ms, 5 of which any dynamically linked C++ program takes here (libstdc++'s relocations). The
 // 100x goal for the whole process needs the integration itself about 40 % faster.
 //

@@ -99,7 +99,8 @@ void FaultedLine::picked_signals(double t, const double* y, const double* yp, co
   for (int j = 0; j < 6; ++j) x[j] = y[var_[j]];
   eval(t, x.data(), yp, f.data());
   if (!closed_) f = {};  // the dead node's holding conductance is no line flow
-  branch_end_signals({x[0], x[1]}, {x[4], x[5]}, {f[0], f[1]}, {f[4], f[5]}, s_base_mva_, picked, out);
+  const double v_ends[4] = {x[0], x[1], x[4], x[5]}, i_ends[4] = {f[0], f[1], f[4], f[5]};
+  branch_end_signals(v_ends, i_ends, s_base_mva_, picked, out);
 }
 
 }  // namespace tcsim::grid

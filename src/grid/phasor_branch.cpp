@@ -24,16 +24,16 @@ bool PhasorBranch::on_time_event(double t, double*, double*) {
   return closed_ != before;
 }
 
-void branch_end_signals(std::complex<double> vf, std::complex<double> vt, std::complex<double> i_from,
-                        std::complex<double> i_to, double s_base_mva, const char* picked, double* out) {
+void branch_end_signals(const double* v, const double* i, double s_base_mva, const char* picked, double* out) {
   using engine::signal_picked;
+  const std::complex<double> i_from(i[0], i[1]);
   if (signal_picked(picked, 0) || signal_picked(picked, 1)) {
-    const auto sf = vf * std::conj(i_from) * s_base_mva;
+    const auto sf = std::complex<double>(v[0], v[1]) * std::conj(i_from) * s_base_mva;
     out[0] = sf.real();
     out[1] = sf.imag();
   }
   if (signal_picked(picked, 2) || signal_picked(picked, 3)) {
-    const auto st = vt * std::conj(i_to) * s_base_mva;
+    const auto st = std::complex<double>(v[2], v[3]) * std::conj(std::complex<double>(i[2], i[3])) * s_base_mva;
     out[2] = st.real();
     out[3] = st.imag();
   }
@@ -44,12 +44,17 @@ void PhasorBranch::signal_names(std::vector<std::string>& names) const {
   for (const char* q : kBranchSignals) names.push_back(name() + q);
 }
 
-void PhasorBranch::picked_signals(double t, const double* y, const double* yp, const char* picked,
+void PhasorBranch::picked_signals(double, const double* y, const double*, const char* picked,
                                   double* out) const {
+  using engine::signal_picked;
   std::array<double, 4> x, f{};
   for (int j = 0; j < 4; ++j) x[j] = y[var_[j]];
-  eval(t, x.data(), yp, f.data());
-  branch_end_signals({x[0], x[1]}, {x[2], x[3]}, {f[0], f[1]}, {f[2], f[3]}, s_base_mva_, picked, out);
+  // eval()'s currents, each end's only where its signals are asked for (zero while open).
+  if (closed_ && (signal_picked(picked, 0) || signal_picked(picked, 1) || signal_picked(picked, 4)))
+    end_current(branch_.y_ff, branch_.y_ft, x.data(), f.data());
+  if (closed_ && (signal_picked(picked, 2) || signal_picked(picked, 3)))
+    end_current(branch_.y_tf, branch_.y_tt, x.data(), f.data() + 2);
+  branch_end_signals(x.data(), f.data(), s_base_mva_, picked, out);
 }
 
 }  // namespace tcsim::grid

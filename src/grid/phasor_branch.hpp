@@ -14,12 +14,12 @@
 namespace tcsim::grid {
 
 // The recorded end quantities of a two-port series element, S = V conj(I) with I drawn from the
-// bus into it (power entering at each end), MW/Mvar: out = [p_mw, q_mvar, p_to_mw, q_to_mvar, i_pu];
-// only those `picked` asks for (engine::signal_picked; nullptr: all), each end's power only when
-// one of its two is asked for, |I| only when i_pu is.
+// bus into it (power entering at each end), MW/Mvar: out = [p_mw, q_mvar, p_to_mw, q_to_mvar, i_pu]
+// from v = [V_from re, im, V_to re, im] and i = [I_from re, im, I_to re, im]; only those `picked`
+// asks for (engine::signal_picked; nullptr: all), each end's power only when one of its two is
+// asked for, |I| only when i_pu is.
 inline const char* const kBranchSignals[] = {".p_mw", ".q_mvar", ".p_to_mw", ".q_to_mvar", ".i_pu"};
-void branch_end_signals(std::complex<double> vf, std::complex<double> vt, std::complex<double> i_from,
-                        std::complex<double> i_to, double s_base_mva, const char* picked, double* out);
+void branch_end_signals(const double* v, const double* i, double s_base_mva, const char* picked, double* out);
 
 class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
  public:
@@ -45,11 +45,16 @@ class PhasorBranch : public engine::Block<PhasorBranch, 4, 4> {
   // do not mix with std::complex).
   template <class S>
   static void currents(const Branch& b, const S* v, S* i) {
+    end_current(b.y_ff, b.y_ft, v, i);
+    end_current(b.y_tf, b.y_tt, v, i + 2);
+  }
+  // One end's current [re, im], y_v_from V_from + y_v_to V_to: (y_ff, y_ft) at the from end,
+  // (y_tf, y_tt) at the to end.
+  template <class S>
+  static void end_current(std::complex<double> y_v_from, std::complex<double> y_v_to, const S* v, S* i) {
     const S &vfr = v[0], &vfi = v[1], &vtr = v[2], &vti = v[3];
-    i[0] = b.y_ff.real() * vfr - b.y_ff.imag() * vfi + b.y_ft.real() * vtr - b.y_ft.imag() * vti;
-    i[1] = b.y_ff.real() * vfi + b.y_ff.imag() * vfr + b.y_ft.real() * vti + b.y_ft.imag() * vtr;
-    i[2] = b.y_tf.real() * vfr - b.y_tf.imag() * vfi + b.y_tt.real() * vtr - b.y_tt.imag() * vti;
-    i[3] = b.y_tf.real() * vfi + b.y_tf.imag() * vfr + b.y_tt.real() * vti + b.y_tt.imag() * vtr;
+    i[0] = y_v_from.real() * vfr - y_v_from.imag() * vfi + y_v_to.real() * vtr - y_v_to.imag() * vti;
+    i[1] = y_v_from.real() * vfi + y_v_from.imag() * vfr + y_v_to.real() * vti + y_v_to.imag() * vtr;
   }
   const Branch& data() const { return branch_; }
   const std::string& from_bus() const { return from_id_; }
