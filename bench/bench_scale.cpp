@@ -102,14 +102,20 @@
 //   |   recording: signals / CSV numbers               | 61 / 88 M    | 34 / 0.4 M   |
 //   | the writer thread (CSV numbers, writes)          | -            | 87 M         |
 //   | bare `tcsim --help` / shared libraries loaded    | 8.3 M / 26   | 4.9 M / 17   |
-//   | `tcsim run`, wall (CPU), median of 15 interleaved, 01:37, load 1.5 | 178 (170) ms | 168 (163) ms |
-//   | bare `tcsim --help`, the same                    | 16.1 (15.3) ms | 11.5 (10.8) ms |
-//   | BM_ScaleRun/2 wall (its thread's CPU), median of 5 interleaved, 01:54, load 1.5-1.9 | 199 (199) ms | 192 (171) ms |
-//   | BM_ScaleFault/2 wall, the same                   | 151 ms       | 150 ms       |
+//   | page faults of `tcsim run`                       | 1 623        | 1 226        |
+//   | `tcsim run`, wall (CPU, all threads), median of 15 interleaved | 226 (223) ms | 192 (207) ms |
+//   | bare `tcsim --help`, the same                    | 17.1 (16.5) ms | 11.4 (10.8) ms |
+//   | BM_ScaleRun/2 wall (its thread's CPU), median of 5 interleaved | 199 (199) ms | 165 (164) ms |
+//   | BM_ScaleFault/2 wall, the same                   | 147 ms       | 147 ms       |
+//   (02:08, load average 1.4-1.6, falling from a compile; the machine then ran BM_ScaleFault/2 at
+//   0.147 s, 0.100 s at 01:10 when idle. `perf stat -r 10` of `tcsim run` right after: 242 ->
+//   225 ms elapsed, task-clock 224 -> 230 ms with the writer thread's.)
 //
-// At that load (another engineer compiling or testing on one of the two cores) the writer thread
-// shares a core with the integration, so the wall time gains less than the integration thread's
-// CPU time (-13 %). What remains of the process beside the integration proper (IDASolve 1 183 M,
+// The wall time gains more than the instruction counts say (-34 ms in process for -118 M): the
+// number formatting's divisions and 128-bit products cost more cycles per instruction than the
+// integration does. With another engineer compiling on one of the two cores (01:54, load 1.5-1.9)
+// the writer shares a core with the integration: BM_ScaleRun/2 199 -> 192 ms wall, its thread's
+// CPU 199 -> 171 ms. What remains of the process beside the integration proper (IDASolve 1 183 M,
 // the restarts 99 M, IDAGetDky's record-instant interpolation 17 M): loading 45 M, build and
 // power flow 16 M, the recorded signals 34 M (206 lines' p_mw at 1 083 instants, ~120
 // instructions each: the from end's current and the complex product), and the process start, 9-11
