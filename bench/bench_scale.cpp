@@ -121,8 +121,8 @@
 // instructions each: the from end's current and the complex product), and the process start, 9-11
 // ms, 5 of which any dynamically linked C++ program takes here (libstdc++'s relocations). The
 // process takes ~45 ms beside BM_ScaleFault/2's integration (192 against 147 ms at 02:08):
-// with the integration at its idle 0.100 s that is ~0.14 s, ~70x; 100x for the whole process
-// needs the integration itself (IDASolve, the restarts) about 40 % faster.
+// at idle speed (0.100 s integration) ~30 ms, so ~0.13 s, ~75x; 100x for the whole process
+// needs the integration itself (IDASolve, the restarts) about a third faster.
 //
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
