@@ -86,6 +86,44 @@
 // include valgrind's count of `rep stosb` per byte (memset of the residual and Jacobian arrays,
 // 75 M), which costs far less time than it counts.
 //
+// Recording and process start (branch npcc3, from main 9794b7b; callgrind of `tcsim run
+// cases/psse/npcc_fault.yaml` with --separate-threads=yes, instructions): only the recorded
+// signals are computed (engine::Component::picked_signals: the lines' |I| and to-end current and
+// power, the machines' P, Q, |V| go when only their p_mw or angles are recorded), the CSV numbers are
+// formatted on a writer thread (io::CsvStream), and tcsim links no MPI library (`tcsim batch`
+// loads the module tcsim_mpi.so under mpirun only). Files byte for byte those before (CSV and
+// case.resolved.yaml of npcc_fault, kundur_fault, three-area A phasor and EMT 0.3 s; every
+// signal recorded of A, A EMT and NPCC).
+//
+//   |                                                  | main 9794b7b | npcc3        |
+//   |--------------------------------------------------|--------------|--------------|
+//   | whole process, all threads                       | 1 528 M      | 1 497 M      |
+//   | the integration thread (what the wall time waits for) | 1 528 M | 1 410 M      |
+//   |   recording: signals / CSV numbers               | 61 / 88 M    | 34 / 0.4 M   |
+//   | the writer thread (CSV numbers, writes)          | -            | 87 M         |
+//   | bare `tcsim --help` / shared libraries loaded    | 8.3 M / 26   | 4.9 M / 17   |
+//   | page faults of `tcsim run`                       | 1 623        | 1 226        |
+//   | `tcsim run`, wall (CPU, all threads), median of 15 interleaved | 226 (223) ms | 192 (207) ms |
+//   | bare `tcsim --help`, the same                    | 17.1 (16.5) ms | 11.4 (10.8) ms |
+//   | BM_ScaleRun/2 wall (its thread's CPU), median of 5 interleaved | 199 (199) ms | 165 (164) ms |
+//   | BM_ScaleFault/2 wall, the same                   | 147 ms       | 147 ms       |
+//   (02:08, load average 1.4-1.6, falling from a compile; the machine then ran BM_ScaleFault/2 at
+//   0.147 s, 0.100 s at 01:10 when idle. `perf stat -r 10` of `tcsim run` right after: 242 ->
+//   225 ms elapsed, task-clock 224 -> 230 ms with the writer thread's.)
+//
+// The wall time gains more than the instruction counts say (-34 ms in process for -118 M): the
+// number formatting's divisions and 128-bit products cost more cycles per instruction than the
+// integration does. With another engineer compiling on one of the two cores (01:54, load 1.5-1.9)
+// the writer shares a core with the integration: BM_ScaleRun/2 199 -> 192 ms wall, its thread's
+// CPU 199 -> 171 ms. What remains of the process beside the integration proper (IDASolve 1 183 M,
+// the restarts 99 M, IDAGetDky's record-instant interpolation 17 M): loading 45 M, build and
+// power flow 16 M, the recorded signals 34 M (206 lines' p_mw at 1 083 instants, ~120
+// instructions each: the from end's current and the complex product), and the process start, 9-11
+// ms, 5 of which any dynamically linked C++ program takes here (libstdc++'s relocations). The
+// process takes ~45 ms beside BM_ScaleFault/2's integration (192 against 147 ms at 02:08):
+// at idle speed (0.100 s integration) ~30 ms, so ~0.13 s, ~75x; 100x for the whole process
+// needs the integration itself (IDASolve, the restarts) about a third faster.
+//
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
 
