@@ -124,6 +124,14 @@
 // at idle speed (0.100 s integration) ~30 ms, so ~0.13 s, ~75x; 100x for the whole process
 // needs the integration itself (IDASolve, the restarts) about a third faster.
 //
+// Warm restarts (simulator.cpp; BM_ScaleFault against BM_ScaleFaultColdRestarts, main after the
+// merge of npcc3, 02:19, load 1.8, medians of 5): after the 18 of NPCC's 40 root events that only
+// hold variables IDA keeps its history instead of restarting at order 1: 2 219 -> 2 102 steps,
+// 268 -> 251 Jacobians, 3 197 -> 3 035 residuals, integration 0.138 -> 0.132 s (72 -> 76x at
+// that load); BM_ScaleRun/2 (the whole run in process) 0.156 s, 64x. Callgrind, whole process:
+// 1 528 M (main 9794b7b) -> 1 435 M with both (all threads, the writer's 87 M included). From
+// the rtol 1e-9 run: 1.53e-3 deg / 0.057 MW (cold 1.32e-3 deg / 0.042 MW).
+//
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
 

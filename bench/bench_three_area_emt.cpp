@@ -19,7 +19,11 @@
 //   tolerance of its scale, KLU with AMD: pole_shift 692 k steps (577 per cycle), 25.7 k
 //   restarts, 140 k Jacobians; wall 20.7 s, 0.97x (load 2.0-2.3, 0.80 ms per restart) in one
 //   run, 25.5 s, 0.79x in a later one (load 1.2-1.7; none 0.80x, lead_lag 0.78x, the same
-//   binary). The goal (1x, 5x stretch) is not met reliably.
+//   binary). Dec 17 (main with the recorder's writer thread and picked signals; EMT itself
+//   unchanged, warm restarts are phasor-only), load 1.4-1.8: none 18.2 s 1.10x, lead_lag 19.7 s
+//   1.01x, pole_shift 18.6 s 1.08x (692 k steps, 25.7 k restarts, 140 k Jacobians, 0.72 ms per
+//   restart). Real time is met in this run, not with a margin that survives the host's
+//   run-to-run variation; the 5x stretch is far off.
 #include <benchmark/benchmark.h>
 
 #include <string>
