@@ -9,6 +9,7 @@
 
 #include "engine/block.hpp"
 #include "engine/simulator.hpp"
+#include "run_from_start.hpp"
 
 using namespace tcsim::engine;
 
@@ -65,20 +66,15 @@ BounceRun run_bouncer(bool writes_jump) {
   System sys;
   sys.emplace<Bouncer>(writes_jump);
   sys.finalise();
-  std::vector<double> y, yp;
-  sys.initialise(y, yp);
   SolverOptions o;
   o.rtol = 1e-8;
   o.atol = 1e-10;
   o.record_dt = 0.05;
-  Simulator sim(sys, o);
   BounceRun r;
-  Observer obs;
-  obs.record = [&](double t, const double* yy, const double*) {
+  r.res = run_from_start(sys, o, 5.5, [&](double t, const double* yy) {
     r.worst =
         std::max({r.worst, std::fabs(yy[0] - Bouncer::exact(t)), std::fabs(yy[1] - 2 * yy[0])});
-  };
-  r.res = sim.run(0.0, 5.5, y, yp, obs);
+  });
   return r;
 }
 

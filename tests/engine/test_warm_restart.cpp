@@ -9,6 +9,7 @@
 
 #include "engine/block.hpp"
 #include "engine/simulator.hpp"
+#include "run_from_start.hpp"
 
 using namespace tcsim::engine;
 
@@ -74,22 +75,17 @@ RampRun run_ramp(bool warm) {
   System sys;
   sys.emplace<HeldRamp>();
   sys.finalise();
-  std::vector<double> y, yp;
-  sys.initialise(y, yp);
   SolverOptions o;
   o.rtol = 1e-7;
   o.atol = 1e-9;
   o.record_dt = 0.05;
   o.warm_restarts = warm;
-  Simulator sim(sys, o);
   RampRun r;
-  Observer obs;
-  obs.record = [&](double t, const double* yy, const double*) {
+  r.res = run_from_start(sys, o, 3.0, [&](double t, const double* yy) {
     r.worst_u = std::max(r.worst_u, std::fabs(yy[0] - std::cos(kOmega * t)));
     r.worst_z = std::max(r.worst_z, std::fabs(yy[2] - HeldRamp::z_exact(t)));
     r.worst_w = std::max(r.worst_w, std::fabs(yy[3] - yy[0] - yy[2]));
-  };
-  r.res = sim.run(0.0, 3.0, y, yp, obs);
+  });
   return r;
 }
 
