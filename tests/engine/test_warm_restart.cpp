@@ -94,10 +94,10 @@ RampRun run_ramp(bool warm) {
 TEST(WarmRestart, AHoldKeepsTheHistoryAReleaseRestarts) {
   const RampRun warm = run_ramp(true);
   ASSERT_TRUE(warm.res.ok) << warm.res.message;
-  EXPECT_EQ(warm.res.stats.root_events, 2);      // the limit at 0.75 s, the release at 2 s
-  EXPECT_EQ(warm.res.stats.cheap_restarts, 2);   // both declared and found consistent
-  EXPECT_EQ(warm.res.stats.warm_restarts, 1);    // the hold kept the history
-  EXPECT_EQ(warm.res.stats.reinits, 1);          // the release restarted IDA
+  EXPECT_EQ(warm.res.stats.root_events, 2);     // the limit at 0.75 s, the release at 2 s
+  EXPECT_EQ(warm.res.stats.cheap_restarts, 2);  // both declared and found consistent
+  EXPECT_EQ(warm.res.stats.warm_restarts, 1);   // the hold kept the history
+  EXPECT_EQ(warm.res.stats.reinits, 1);         // the release restarted IDA
   EXPECT_EQ(warm.res.stats.consistency_solves, 0);
   // The oscillator to the accuracy asked: the global error of rtol 1e-7 over three periods
   // (2.1e-6 measured; 3.4e-6 with the cold restart); the ramp exact where it is held; the
