@@ -298,6 +298,7 @@ struct Simulator::Impl {
   void residual_before_event(double t) {
     f_before.resize(sys.size());
     sys.residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), f_before.data());
+    if (!opt.warm_restarts) return;
     y_before.assign(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + sys.size());
     yp_before.assign(N_VGetArrayPointer(yp), N_VGetArrayPointer(yp) + sys.size());
   }
