@@ -63,7 +63,6 @@ struct Simulator::Impl {
       use_compiled_vector_ops(v);
     }
     held.assign(n, 0);
-    for (int i = 0; i < n; ++i) owner_of.push_back(sys.variables()[i].owner);
     A = SUNSparseMatrix(n, n, sys.nnz(), CSC_MAT, ctx);
     jac_full.assign(sys.nnz(), 0.0);
     in_pattern.assign(sys.nnz(), 0);
@@ -392,7 +391,6 @@ struct Simulator::Impl {
   // IDA has no interface for this: the fields are set in its memory (ida_impl.h, SUNDIALS 6).
   std::array<N_Vector, 6> hist{};  // P(te - i h), i = 0..q, then nabla^i y(te)
   std::vector<char> held;          // per variable: held by the event (history restarts)
-  std::vector<int> owner_of;       // per variable: its component
   std::vector<double> g_plus;      // root functions just after te
 
   bool warm_restart(double te, const std::vector<int>& owners) {
@@ -407,7 +405,8 @@ struct Simulator::Impl {
     for (int i = 0; i < sys.size(); ++i) {
       held[i] = 0;
       if (yv[i] == y_before[i] && ypv[i] == yp_before[i]) continue;  // untouched
-      if (ypv[i] != 0.0 || std::find(owners.begin(), owners.end(), owner_of[i]) == owners.end())
+      const int owner = sys.variables()[i].owner;
+      if (ypv[i] != 0.0 || std::find(owners.begin(), owners.end(), owner) == owners.end())
         return false;  // released, or moved by someone else than the event's owners
       held[i] = 1;
       ++n_held;
