@@ -145,14 +145,10 @@ engine::SolverOptions solver_options(const io::CaseSpec& spec) {
   // distance from the tight run (three-area A 0.0023 -> 0.0045 deg), so it stays IDA's there.
   opt.max_step_growth = sim.max_step_growth > 0 ? sim.max_step_growth : emt ? 10.0 : 2.0;
   opt.record_dt = spec.record.dt;
-  // Warm restarts (simulator.cpp) in phasor only. In EMT they kept the valve turn-offs at high
-  // order, but three-area A took as many steps (the two TCSCs' events drifted further apart,
-  // 40 instead of 30 restarts per cycle) and, at the EMT network's rtol 1e-6, the TCSC network's
-  // bolted fault at bus 2 (TcscEmtNetwork.RecoversFromABoltedFaultAtAnyNode) settled on another
-  // post-fault course than the converged one (|kB - 1.75| 0.068 against 0.102 at 2 s; the
-  // restarts at order 1 give 0.103): that response is sensitive, and the kinks a warm restart
-  // steps over get less resolution than a restart's short steps give them.
-  opt.warm_restarts = !emt;
+  // Warm restarts (simulator.cpp) in both formulations: on three-area A in EMT (2 s through the
+  // fault) they take 21 % fewer steps and half the Jacobians of restarts at order 1, and end
+  // 2.3e-4 deg from the rtol 1e-7 run against 1.7e-3 deg.
+  opt.warm_restarts = true;
   return opt;
 }
 
@@ -172,7 +168,8 @@ int build_checked_model(const io::CaseSpec& spec, const std::string& case_path, 
   } catch (const engine::InitialisationError& e) {
     // The models' data do not admit the power-flow operating point (e.g. an exciter ceiling
     // below the field voltage the point needs): the case must change, so it is bad input.
-    errors.push_back(fmt::format("{}: initialisation from the power flow: {}", case_path, e.what()));
+    errors.push_back(
+        fmt::format("{}: initialisation from the power flow: {}", case_path, e.what()));
     return kBadInput;
   }
   // Residuals above this after the models' own initialisation mean a model's back-solve is
@@ -213,7 +210,8 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
   std::unique_ptr<io::CsvStream> stream;
   if (!stream_csv.empty()) {
     try {
-      if (const fs::path dir = fs::path(stream_csv).parent_path(); !dir.empty()) fs::create_directories(dir);
+      if (const fs::path dir = fs::path(stream_csv).parent_path(); !dir.empty())
+        fs::create_directories(dir);
       stream = std::make_unique<io::CsvStream>(stream_csv, rec->series().names);
     } catch (const std::exception& e) {
       run.errors.push_back(fmt::format("writing results: {}", e.what()));
@@ -281,11 +279,10 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       "}}\n",
       r.ok ? "ok" : "failed", json_string(spec.name), spec.simulation.formulation,
       spec.simulation.t_end, simulated, wall_s, wall_s > 0 ? simulated / wall_s : 0.0,
-      run.setup_wall_s, s.steps,
-      s.residual_evals, s.jacobian_evals, s.nonlinear_iters, s.error_test_fails,
-      s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits, s.consistency_solves,
-      s.cheap_restarts, s.warm_restarts, s.consistency_fallbacks, run.series.names.size(),
-      run.rows, json_string(r.message));
+      run.setup_wall_s, s.steps, s.residual_evals, s.jacobian_evals, s.nonlinear_iters,
+      s.error_test_fails, s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits,
+      s.consistency_solves, s.cheap_restarts, s.warm_restarts, s.consistency_fallbacks,
+      run.series.names.size(), run.rows, json_string(r.message));
 }
 
 void write_case_run(const io::CaseSpec& spec, const CaseRun& run, const std::string& dir) {

@@ -1,14 +1,15 @@
 #include "engine/simulator.hpp"
 
-#include "engine/instant.hpp"
-#include "engine/serial_vector_ops.hpp"
-
 #include <fmt/format.h>
 #include <ida/ida.h>
 #include <sundials/sundials_config.h>
+
+#include "engine/instant.hpp"
+#include "engine/serial_vector_ops.hpp"
 #if SUNDIALS_VERSION_MAJOR == 6
 #include <ida/ida_impl.h>  // IDA's history, for warm restarts
 #endif
+#include <klu.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
@@ -62,7 +63,10 @@ struct Simulator::Impl {
       if (!v) throw std::runtime_error("IDA allocation failed");
       use_compiled_vector_ops(v);
     }
-    held.assign(n, 0);
+    written.assign(n, 0);
+    id_v = sys.id_vector();
+    klu_defaults(&klu_c);
+    klu_c.ordering = 0;  // AMD, as for IDA's KLU
     A = SUNSparseMatrix(n, n, sys.nnz(), CSC_MAT, ctx);
     jac_full.assign(sys.nnz(), 0.0);
     in_pattern.assign(sys.nnz(), 0);
@@ -82,7 +86,8 @@ struct Simulator::Impl {
     // if the old pivot order gives a small pivot ratio (SUNLinSolSetup_KLU's rcond test).
     if (LS) LS->ops->initialize = [](SUNLinearSolver) { return static_cast<int>(SUNLS_SUCCESS); };
     mem = IDACreate(ctx);
-    if (!y || !yp || !work || !y_rec || !yp_rec || !A || !LS || !mem) throw std::runtime_error("IDA allocation failed");
+    if (!y || !yp || !work || !y_rec || !yp_rec || !A || !LS || !mem)
+      throw std::runtime_error("IDA allocation failed");
   }
   ~Impl() {
     if (mem) IDAFree(&mem);
@@ -92,6 +97,8 @@ struct Simulator::Impl {
       if (v) N_VDestroy(v);
     for (N_Vector v : hist)
       if (v) N_VDestroy(v);
+    if (klu_n) klu_free_numeric(&klu_n, &klu_c);
+    if (klu_s) klu_free_symbolic(&klu_s, &klu_c);
     if (ctx) SUNContext_Free(&ctx);
   }
 
@@ -186,6 +193,7 @@ struct Simulator::Impl {
   }
 
   void init_ida(double t0) {
+    nst_warm = -1;  // IDAReInit counts steps from 0 again
     if (!initialised) {
       check(IDAInit(mem, res_fn, t0, y, yp), "IDAInit");
       check(IDASetUserData(mem, this), "IDASetUserData");
@@ -217,8 +225,8 @@ struct Simulator::Impl {
     // Crossing directions depend on the modes (a conducting valve watches for a falling current,
     // a blocked one for a rising voltage), so they are refreshed at every (re)start.
     if (sys.num_roots() > 0) {
-      auto dirs = sys.root_directions();
-      check(IDASetRootDirection(mem, dirs.data()), "IDASetRootDirection");
+      root_dirs = sys.root_directions();
+      check(IDASetRootDirection(mem, root_dirs.data()), "IDASetRootDirection");
     }
   }
 
@@ -262,11 +270,12 @@ struct Simulator::Impl {
       }
     }
     if (vars.empty()) return {};
-    return fmt::format("after the event at t = {:.6f} s nothing is connected to {} any more: it is "
-                       "isolated (its equations {} have no terms left), and an isolated node has no "
-                       "solution. Keep one of its connections closed, or give it a device of its own (a load or a "
-                       "shunt) so that its voltage is defined.",
-                       t, owners, vars);
+    return fmt::format(
+        "after the event at t = {:.6f} s nothing is connected to {} any more: it is "
+        "isolated (its equations {} have no terms left), and an isolated node has no "
+        "solution. Keep one of its connections closed, or give it a device of its own (a load or a "
+        "shunt) so that its voltage is defined.",
+        t, owners, vars);
   }
 
   // Continuous mode changes. Most root events switch a limiter where its two modes agree (a
@@ -370,73 +379,190 @@ struct Simulator::Impl {
   }
 
   // Warm restarts. IDAReInit restarts BDF at order 1, where a smooth solution needs much shorter
-  // steps than at the order 3-5 IDA was using (three-area EMT: 0.6 us against 30 us), and a dozen
-  // steps with a Jacobian at nearly each to climb back. An event that only holds variables (its
-  // owner writes y' = 0 for each: a non-windup limit engages, a valve blocks at its current
-  // zero) leaves every other variable smooth, still described by IDA's interpolating
-  // polynomial, and the held ones exactly described by a constant. For such an event IDA's
-  // history is rebuilt at the event instant te instead: for a constant step h at the order q
-  // IDA used last, the modified divided differences phi_j are the backward differences
-  // nabla^j y(te) (Brenan, Campbell & Petzold, "Numerical Solution of Initial-Value Problems in
-  // DAEs", 1996, sec. 5.2.2), here of the old polynomial at te, te - h, ..., te - q h; a held
-  // variable gets phi_0 = y, phi_j = 0. h is half the step IDA had planned, since the event's
-  // kink enters the first step. IDA then steps on at order q from a fresh Jacobian; its error
-  // test judges the first step as any other. Everything else restarts as before:
-  //  - a release (y' jumps to a new motion of which nothing beyond y' is known: a valve firing,
-  //    a limit letting go): the truncated history failed the error test three times in a row on
-  //    the three-area EMT case, down to order 1 anyway;
-  //  - a switch that writes nothing (a static clamp): the clamped quantity may be an algebraic
-  //    variable whose equation changed with no sign of it in y or y'; kept warm, its stale
-  //    history put the TCSC phasor cases 3-4 times further from their tight runs.
+  // steps than at the order 3-5 IDA was using (three-area EMT: 0.6 us against 30 us), and a
+  // dozen steps with a Jacobian at nearly each to climb back. After a cheap restart IDA's
+  // history is rebuilt at the event instant te instead, for the new modes: for a constant step
+  // h at order q, the modified divided differences phi_j are the backward differences
+  // nabla^j P(te) of a polynomial P through the solution (Brenan, Campbell & Petzold,
+  // "Numerical Solution of Initial-Value Problems in DAEs", 1996, sec. 5.2.2), here at te,
+  // te - h, ..., te - q h. P is IDA's old interpolating polynomial P_old, which still describes
+  // the smooth part of the motion, with its low derivatives at te replaced by the new mode's
+  // (mode_derivatives below): P = P_old + sum_k (u_k - P_old^(k)(te)) (t - te)^k / k!, k = 1..3
+  // for differential variables, 1..2 for algebraic ones. A variable the event's owners wrote
+  // (a valve's reactor current at its firing or its blocking) gets the Taylor polynomial of its
+  // new mode alone; a held one is then exactly constant. Without the new mode's second
+  // derivatives, the kink an event puts into the variables around its owner (a firing's
+  // capacitor voltage, the TCSC line current's slope) failed the error test at every EMT valve
+  // event, and a static clamp's changed algebraic equation left no sign in y or y'.
+  // h is half the step IDA had planned. IDA then steps on at order q from a fresh Jacobian; its
+  // error test judges the first step as any other.
   // IDA has no interface for this: the fields are set in its memory (ida_impl.h, SUNDIALS 6).
-  std::array<N_Vector, 6> hist{};  // P(te - i h), i = 0..q, then nabla^i y(te)
-  std::vector<char> held;          // per variable: held by the event (history restarts)
+  std::array<N_Vector, 6> hist{};  // P(te - i h), i = 0..q, then nabla^i P(te)
   std::vector<double> g_plus;      // root functions just after te
+  std::vector<char> written;       // per variable: written by the event's owners
+  long nst_warm = -1;              // IDA's step count at the last warm restart
+  double h_warm = 0;               // and its step
+
+  // The new mode's derivatives at te+, u_1..u_3 (u[k][i], k-th derivative of variable i), from
+  // the differentiated DAE. Along the curve Y(s) = y + s u1 + s^2/2 u2 + s^3/6 u3 (Y' its
+  // derivative) G(s) = F(te + s, Y(s), Y'(s)) must vanish with all its derivatives. G'(0) =
+  // F_t + F_y u1 + F_y' u2 is linear in (u2 of the differential variables, u1 of the algebraic
+  // ones) with the matrix M = [dF/dy' on differential columns | dF/dy on algebraic columns], the
+  // matrix of a consistent initialisation, nonsingular for an index-1 DAE; G''(0) in (u3
+  // differential, u2 algebraic) with the same M. Each is evaluated by central differences along
+  // the curve from the old polynomial's derivatives, and one solve with M corrects them (exact
+  // but for the difference's O(eps^2)). Differential u1 are the y' the cheap restart already has
+  // (the owners wrote theirs). Cost: two Jacobians, a factorisation, five residuals.
+  std::vector<double> jy_m, jyp_m, m_val, rhs_m, g_m, g_p, g_0, y_c, yp_c;
+  std::vector<char> m_in;  // entries of the system's pattern in M (ever nonzero)
+  std::vector<int> m_col, m_row, m_src;
+  std::array<std::vector<double>, 4> u, d_old;  // new mode's / old polynomial's k-th derivatives
+  std::vector<double> id_v;
+  klu_common klu_c{};
+  klu_symbolic* klu_s = nullptr;
+  klu_numeric* klu_n = nullptr;
+
+  bool factor_mode_matrix(double te, const double* yv, const double* u1) {
+    const int n = sys.size(), nnz = sys.nnz();
+    jy_m.resize(nnz);
+    jyp_m.resize(nnz);
+    sys.jacobian(te, yv, u1, 1.0, 0.0, jy_m.data());
+    sys.jacobian(te, yv, u1, 0.0, 1.0, jyp_m.data());
+    if (m_in.empty()) {
+      m_in.assign(nnz, 0);
+      for (int c = 0; c < n; ++c)
+        for (int k = sys.col_ptr()[c]; k < sys.col_ptr()[c + 1]; ++k)
+          if (sys.row_idx()[k] == c) m_in[k] = 1;
+    }
+    bool grew = !klu_s;
+    for (int c = 0; c < n; ++c)
+      for (int k = sys.col_ptr()[c]; k < sys.col_ptr()[c + 1]; ++k)
+        if (!m_in[k] && (id_v[c] > 0.5 ? jyp_m[k] : jy_m[k]) != 0.0) m_in[k] = 1, grew = true;
+    if (grew) {
+      m_col.assign(n + 1, 0);
+      m_row.clear();
+      m_src.clear();
+      for (int c = 0; c < n; ++c) {
+        for (int k = sys.col_ptr()[c]; k < sys.col_ptr()[c + 1]; ++k)
+          if (m_in[k]) m_row.push_back(sys.row_idx()[k]), m_src.push_back(k);
+        m_col[c + 1] = static_cast<int>(m_row.size());
+      }
+      if (klu_n) klu_free_numeric(&klu_n, &klu_c);
+      if (klu_s) klu_free_symbolic(&klu_s, &klu_c);
+      klu_s = klu_analyze(n, m_col.data(), m_row.data(), &klu_c);
+      if (!klu_s) return false;
+    }
+    m_val.resize(m_src.size());
+    for (int c = 0; c < n; ++c)
+      for (int j = m_col[c]; j < m_col[c + 1]; ++j)
+        m_val[j] = id_v[c] > 0.5 ? jyp_m[m_src[j]] : jy_m[m_src[j]];
+    if (klu_n) klu_free_numeric(&klu_n, &klu_c);
+    klu_n = klu_factor(m_col.data(), m_row.data(), m_val.data(), klu_s, &klu_c);
+    return klu_n != nullptr && klu_c.status == KLU_OK;
+  }
+
+  // G(s) along the Taylor curve of u into out.
+  void curve_residual(double te, double s, double* out) {
+    const int n = sys.size();
+    y_c.resize(n);
+    yp_c.resize(n);
+    const double* yv = N_VGetArrayPointer(y);
+    for (int i = 0; i < n; ++i) {
+      y_c[i] = yv[i] + s * (u[1][i] + s / 2 * (u[2][i] + s / 3 * u[3][i]));
+      yp_c[i] = u[1][i] + s * (u[2][i] + s / 2 * u[3][i]);
+    }
+    sys.residual(te + s, y_c.data(), yp_c.data(), out);
+  }
+
+  bool mode_derivatives(double te, double eps) {
+    const int n = sys.size();
+    for (auto* v : {&rhs_m, &g_m, &g_p, &g_0}) v->resize(n);
+    for (int k = 1; k <= 3; ++k) u[k] = d_old[k];
+    const double* ypv = N_VGetArrayPointer(yp);
+    for (int i = 0; i < n; ++i)
+      if (id_v[i] > 0.5) u[1][i] = ypv[i];
+    if (!factor_mode_matrix(te, N_VGetArrayPointer(y), u[1].data())) return false;
+    for (int level = 1; level <= 2; ++level) {
+      curve_residual(te, eps, g_p.data());
+      curve_residual(te, -eps, g_m.data());
+      if (level == 1) {
+        for (int i = 0; i < n; ++i) rhs_m[i] = -(g_p[i] - g_m[i]) / (2 * eps);
+      } else {
+        curve_residual(te, 0.0, g_0.data());
+        for (int i = 0; i < n; ++i) rhs_m[i] = -(g_p[i] - 2 * g_0[i] + g_m[i]) / (eps * eps);
+      }
+      if (!klu_solve(klu_s, klu_n, n, 1, rhs_m.data(), &klu_c)) return false;
+      for (int i = 0; i < n; ++i) {
+        if (!std::isfinite(rhs_m[i])) return false;
+        (id_v[i] > 0.5 ? u[level + 1][i] : u[level][i]) += rhs_m[i];
+      }
+    }
+    return true;
+  }
 
   bool warm_restart(double te, const std::vector<int>& owners) {
 #if SUNDIALS_VERSION_MAJOR == 6
     auto* M = static_cast<IDAMem>(mem);
-    const int q = M->ida_kused;
-    const double h = 0.5 * std::min(std::fabs(M->ida_hh), std::fabs(M->ida_hused));
-    if (M->ida_nst < 1 || q < 1 || q > 5 || !(h > 0)) return false;
+    const int q_old = M->ida_kused;
+    const int q = std::min(std::max(q_old, 3), opt.max_order);
+    // A second event within the first step after a warm restart (the two TCSCs of the
+    // three-area system fire within 200 ns of each other) restarts with that restart's step.
+    const bool again = M->ida_nst <= nst_warm + 1;
+    const double h = again ? h_warm : 0.5 * std::min(std::fabs(M->ida_hh), std::fabs(M->ida_hused));
+    if (M->ida_nst < 1 || q_old < 1 || q_old > 5 || !(h > 0)) return false;
+    const int n = sys.size();
     const double* yv = N_VGetArrayPointer(y);
     const double* ypv = N_VGetArrayPointer(yp);
-    int n_held = 0;
-    for (int i = 0; i < sys.size(); ++i) {
-      held[i] = 0;
-      if (yv[i] == y_before[i] && ypv[i] == yp_before[i]) continue;  // untouched
-      const int owner = sys.variables()[i].owner;
-      if (ypv[i] != 0.0 || std::find(owners.begin(), owners.end(), owner) == owners.end())
-        return false;  // released, or moved by someone else than the event's owners
-      held[i] = 1;
-      ++n_held;
+    for (int i = 0; i < n; ++i) {
+      written[i] = yv[i] != y_before[i] || ypv[i] != yp_before[i];
+      if (written[i] &&
+          std::find(owners.begin(), owners.end(), sys.variables()[i].owner) == owners.end())
+        return false;  // moved by someone else than the event's owners
     }
-    if (n_held == 0) return false;  // a switch that wrote nothing, see above
-    // The old polynomial at te - i h, in IDAGetSolution's Newton form about tn (ida.c).
+    // The old polynomial's derivatives at te (zero beyond its order).
+    for (int k = 1; k <= 3; ++k) {
+      d_old[k].assign(n, 0.0);
+      if (k > q_old) continue;
+      if (IDAGetDky(mem, te, k, work) != IDA_SUCCESS) return false;
+      std::copy(N_VGetArrayPointer(work), N_VGetArrayPointer(work) + n, d_old[k].begin());
+    }
+    if (!mode_derivatives(te, 0.05 * h)) return false;
+    // P_old at te - i h, in IDAGetSolution's Newton form about tn (ida.c), then the corrections.
     for (int i = 0; i <= q; ++i) {
       const double delt = te - i * h - M->ida_tn;
       double c = 1.0, gam = delt / M->ida_psi[0];
       double cv[6] = {1.0};
-      for (int j = 1; j <= q; ++j) {
+      for (int j = 1; j <= q_old; ++j) {
         c *= gam;
         gam = (delt + M->ida_psi[j - 1]) / M->ida_psi[j];
         cv[j] = c;
       }
-      N_VLinearCombination(q + 1, cv, M->ida_phi, hist[i]);
+      N_VLinearCombination(q_old + 1, cv, M->ida_phi, hist[i]);
+      double* p = N_VGetArrayPointer(hist[i]);
+      const double s = -i * h;
+      for (int v = 0; v < n; ++v) {
+        const bool diff = id_v[v] > 0.5;
+        const double u3 = diff ? u[3][v] : d_old[3][v];
+        if (written[v]) {
+          p[v] = yv[v] + s * (u[1][v] + s / 2 * (u[2][v] + s / 3 * u3));
+        } else {
+          p[v] += s * ((u[1][v] - d_old[1][v]) +
+                       s / 2 * ((u[2][v] - d_old[2][v]) + s / 3 * (u3 - d_old[3][v])));
+        }
+      }
     }
-    for (int j = 1; j <= q; ++j)  // after pass j, hist[j] = nabla^j y(te)
+    for (int j = 1; j <= q; ++j)  // after pass j, hist[j] = nabla^j P(te)
       for (int i = q; i >= j; --i) N_VLinearSum(1.0, hist[i - 1], -1.0, hist[i], hist[i]);
-    for (int j = 0; j <= q; ++j) {
-      const double* d = j == 0 ? yv : N_VGetArrayPointer(hist[j]);
-      double* phi = N_VGetArrayPointer(M->ida_phi[j]);
-      for (int i = 0; i < sys.size(); ++i) phi[i] = held[i] && j > 0 ? 0.0 : d[i];
-    }
+    N_VScale(1.0, y, M->ida_phi[0]);
+    for (int j = 1; j <= q; ++j) N_VScale(1.0, hist[j], M->ida_phi[j]);
     // The step state of a constant-step history (IDASetCoeffs recomputes the coefficients from
     // psi, since ns = 0), out of IDA's initial doubling phase.
     M->ida_tn = te;
     M->ida_tretlast = te;
     M->ida_hh = M->ida_hused = h;
-    M->ida_kk = M->ida_knew = q;
+    nst_warm = M->ida_nst;
+    h_warm = h;
+    M->ida_kk = M->ida_knew = M->ida_kused = q;
     M->ida_phase = 1;
     M->ida_ns = 0;
     for (int j = 0; j <= q; ++j) M->ida_psi[j] = (j + 1) * h;
@@ -448,13 +574,22 @@ struct Simulator::Impl {
     // The root search restarts at te with the new modes' functions, as IDARcheck1 does at a
     // start: a function exactly zero there (the one that fired) is inactive until it moves.
     if (sys.num_roots() > 0) {
-      auto dirs = sys.root_directions();
-      check(IDASetRootDirection(mem, dirs.data()), "IDASetRootDirection");
+      root_dirs = sys.root_directions();
+      check(IDASetRootDirection(mem, root_dirs.data()), "IDASetRootDirection");
       M->ida_irfnd = 0;
       M->ida_tlo = te;
       M->ida_ttol = (std::fabs(te) + h) * M->ida_uround * 100.0;
       sys.roots(te, yv, ypv, M->ida_glo);
       ++M->ida_nge;
+      // A crossing within the instant tolerance after te was fired at te (gather_roots): the
+      // search starts from its far side.
+      const double tau = instant_tolerance(te);
+      N_VLinearSum(1.0, y, tau, yp, hist[0]);
+      g_plus.resize(sys.num_roots());
+      sys.roots(te + tau, N_VGetArrayPointer(hist[0]), ypv, g_plus.data());
+      ++M->ida_nge;
+      for (int i = 0; i < sys.num_roots(); ++i)
+        if (M->ida_glo[i] * g_plus[i] < 0.0) M->ida_glo[i] = g_plus[i];
       bool zero = false;
       for (int i = 0; i < sys.num_roots(); ++i) {
         M->ida_gactive[i] = M->ida_glo[i] != 0.0;
@@ -479,6 +614,31 @@ struct Simulator::Impl {
     (void)te, (void)owners;
     return false;
 #endif
+  }
+
+  // Roots that fall within the instant tolerance after the one IDA returned are the same
+  // instant (engine/instant.hpp) and are fired with it, in one restart: the two identical TCSCs
+  // of the three-area system cross their firing and turn-off functions within 1e-11 s of each
+  // other, which IDA reports as two roots and two restarts. A function crosses there when its
+  // sign at te + tolerance (y extrapolated along y') differs from its sign at te, in a
+  // direction its component watches for. found[i] gets the crossing's direction.
+  std::vector<double> g_at, g_tau;
+  std::vector<int> root_dirs;
+  void gather_roots(double te, std::vector<int>& found) {
+    const int nr = sys.num_roots();
+    if (nr == 0) return;
+    g_at.resize(nr);
+    g_tau.resize(nr);
+    if (root_dirs.empty()) root_dirs = sys.root_directions();
+    const double tau = instant_tolerance(te);
+    sys.roots(te, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g_at.data());
+    N_VLinearSum(1.0, y, tau, yp, work);
+    sys.roots(te + tau, N_VGetArrayPointer(work), N_VGetArrayPointer(yp), g_tau.data());
+    for (int i = 0; i < nr; ++i) {
+      if (found[i] != 0 || !(g_at[i] * g_tau[i] < 0.0)) continue;
+      const int dir = g_tau[i] > g_at[i] ? 1 : -1;
+      if (root_dirs[i] == 0 || root_dirs[i] == dir) found[i] = dir;
+    }
   }
 
   // Before the event's re-initialisation (IDA's history still describes the solution up to t).
@@ -581,6 +741,9 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
   record(t0);
   double t_event = m.sys.next_event_time(t);
   std::vector<int> rootsfound(std::max(1, m.sys.num_roots()));
+  // Per root function: the instant and direction it last fired (gather_roots).
+  std::vector<double> fired_t(rootsfound.size(), std::nan(""));
+  std::vector<int> fired_dir(rootsfound.size(), 0);
   std::vector<int> root_owners;  // components whose roots fired at this root return
 
   // After an event changed the equations: re-initialise, make consistent, re-check modes.
@@ -715,7 +878,8 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
         res.ok = false;
         res.t_reached = tret;
         res.message = fmt::format(
-            "IDA failed at t = {:.6f} s: IDA_TOO_MUCH_WORK, {} internal steps (max_num_steps) taken "
+            "IDA failed at t = {:.6f} s: IDA_TOO_MUCH_WORK, {} internal steps (max_num_steps) "
+            "taken "
             "without reaching the next output at t = {:.6f} s{}; raise max_num_steps "
             "(simulation.max_num_steps in a case) or the step limit, or record less often; if the "
             "solution is running away instead, see the worst residual equations:\n{}",
@@ -737,8 +901,7 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       if (flag < 0) {
         res.ok = false;
         res.t_reached = tret;
-        const std::string local =
-            flag == IDA_ERR_FAIL ? m.largest_local_errors(5) : std::string();
+        const std::string local = flag == IDA_ERR_FAIL ? m.largest_local_errors(5) : std::string();
         res.message =
             fmt::format("IDA failed at t = {:.6f} s: {}{}\nworst residual equations:\n{}{}", tret,
                         flag_name(flag), m.last_error.empty() ? "" : " (" + m.last_error + ")",
@@ -751,6 +914,18 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       if (flag == IDA_ROOT_RETURN) {
         steps_since_output = 0;
         IDAGetRootInfo(m.mem, rootsfound.data());
+        // A crossing gathered into the previous event (the same instant) is not fired twice:
+        // IDA finds it again when its search restarts on the near side (a cold restart).
+        bool fresh = false;
+        for (size_t i = 0; i < rootsfound.size(); ++i) {
+          if (rootsfound[i] != 0 && rootsfound[i] == fired_dir[i] && same_instant(t, fired_t[i]))
+            rootsfound[i] = 0;
+          fresh = fresh || rootsfound[i] != 0;
+        }
+        if (!fresh) continue;
+        if (m.opt.warm_restarts) m.gather_roots(t, rootsfound);
+        for (size_t i = 0; i < rootsfound.size(); ++i)
+          if (rootsfound[i] != 0) fired_t[i] = t, fired_dir[i] = rootsfound[i];
         record(t);  // the state just before the jump
         m.residual_before_event(t);
         const double h_smooth = m.first_order_step(t);

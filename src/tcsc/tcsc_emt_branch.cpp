@@ -201,15 +201,19 @@ bool TcscEmtBranch::on_root(int i, int direction, double t, double* y, double* y
 
 bool TcscEmtBranch::settle_modes(double t, const double* y, const double*) {
   // A gate pulse the order jumped over: theta_p is past k pi - beta but before the voltage zero
-  // k pi, and crossing k has not been fired.
+  // k pi, and crossing k has not been fired. A voltage zero within the instant tolerance of t
+  // is reached: an event can be a few ps short of a crossing it gathered (engine/instant.hpp),
+  // e.g. the DFT bank's theta = k pi that a blocked order (beta = 0) shares with the firing
+  // function, where the new order must not fire the half cycle just ended.
   const double beta = beta_at(y);
   if (beta < kMinBeta) return false;
+  const double th_tol = circuit_.omega() * engine::instant_tolerance(t);
   bool changed = false;
   for (int p = 0; p < 3; ++p) {
     if (valve_[p].conducting()) continue;
     const double th = theta(t, y, p);
     const long k = crossing(th, beta);
-    if (k == last_fired_[p] || th >= k * M_PI || held_[p]) continue;
+    if (k == last_fired_[p] || th >= k * M_PI - th_tol || held_[p]) continue;
     changed = gate_pulse(p, t, k, y) || changed;
   }
   return changed;

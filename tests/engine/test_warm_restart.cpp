@@ -1,11 +1,12 @@
-// Warm restarts (simulator.cpp, "Warm restarts"): after an event that only holds a variable, IDA
-// steps on with its history instead of restarting at order 1; after one that releases a
-// variable it restarts as before. Closed form: a harmonic oscillator beside a ramp that stops at
-// a limit and later runs back down.
+// Warm restarts (simulator.cpp, "Warm restarts"): after a cheap restart IDA steps on with a
+// history rebuilt for the new modes instead of restarting at order 1, whether the event holds a
+// variable or releases it. Closed form: a harmonic oscillator beside a ramp that stops at a
+// limit and later runs back down.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/block.hpp"
 #include "engine/simulator.hpp"
@@ -91,18 +92,22 @@ RampRun run_ramp(bool warm) {
 
 }  // namespace
 
-TEST(WarmRestart, AHoldKeepsTheHistoryAReleaseRestarts) {
+TEST(WarmRestart, AHoldAndAReleaseBothKeepTheHistory) {
   const RampRun warm = run_ramp(true);
   ASSERT_TRUE(warm.res.ok) << warm.res.message;
   EXPECT_EQ(warm.res.stats.root_events, 2);     // the limit at 0.75 s, the release at 2 s
   EXPECT_EQ(warm.res.stats.cheap_restarts, 2);  // both declared and found consistent
-  EXPECT_EQ(warm.res.stats.warm_restarts, 1);   // the hold kept the history
-  EXPECT_EQ(warm.res.stats.reinits, 1);         // the release restarted IDA
+  EXPECT_EQ(warm.res.stats.warm_restarts, 2);   // the hold and the release
+  EXPECT_EQ(warm.res.stats.reinits, 0);
   EXPECT_EQ(warm.res.stats.consistency_solves, 0);
+  std::printf("oscillator %.2e, ramp %.2e, follower %.2e; %ld steps, %ld error-test failures\n",
+              warm.worst_u, warm.worst_z, warm.worst_w, warm.res.stats.steps,
+              warm.res.stats.error_test_fails);
   // The oscillator to the accuracy asked: the global error of rtol 1e-7 over three periods
-  // (2.1e-6 measured; 3.4e-6 with the cold restart); the ramp exact where it is held; the
-  // algebraic follower at the records (interpolated inside a step, where its constraint is not
-  // imposed) within twice its local tolerance rtol |w| + atol, |w| <= 1.75.
+  // (3.4e-6 with restarts at order 1); the ramp exact where it is held and where it runs down
+  // (its new mode's Taylor polynomial is the ramp itself); the algebraic follower at the records
+  // (interpolated inside a step, where its constraint is not imposed) within twice its local
+  // tolerance rtol |w| + atol, |w| <= 1.75.
   EXPECT_LT(warm.worst_u, 1e-5);
   EXPECT_LT(warm.worst_z, 1e-12);
   EXPECT_LT(warm.worst_w, 2 * (1e-7 * 1.75 + 1e-9));
@@ -113,6 +118,7 @@ TEST(WarmRestart, SavesTheClimbBackFromOrderOne) {
   ASSERT_TRUE(warm.res.ok && cold.res.ok);
   EXPECT_EQ(cold.res.stats.warm_restarts, 0);
   EXPECT_EQ(cold.res.stats.reinits, 2);
+  EXPECT_EQ(warm.res.stats.reinits, 0);
   // Same accuracy (within a factor of two of each other) ...
   EXPECT_LT(warm.worst_u, 2 * cold.worst_u + 1e-7);
   EXPECT_LT(cold.worst_u, 2 * warm.worst_u + 1e-7);

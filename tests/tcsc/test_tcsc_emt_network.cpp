@@ -79,6 +79,7 @@ Series run(engine::System& sys, double t_end, double record_dt,
   engine::SolverOptions o;
   o.rtol = rtol;
   o.atol = atol;
+  o.warm_restarts = true;  // as the CLI runs cases (app/case_run.cpp)
   o.record_dt = record_dt;
   engine::Simulator sim(sys, o);
   Series s;
@@ -217,7 +218,9 @@ TEST(TcscEmtNetwork, HoldsItsSteadyStateWithTheValvesSwitching) {
       st.consistency_solves, s.wall_s, 1e6 * s.wall_s / std::max(1L, st.root_events));
   // Restarts: three phases x (gate pulse + current zero) x 2 half cycles, and two DFT banks,
   // per cycle; the six capacitor-voltage zeros (the firing guard's reference) stop IDA only.
-  EXPECT_NEAR(st.reinits / cycles, 14.0, 0.2);
+  // Every one of them is warm: IDA keeps its order through the valves' switching.
+  EXPECT_NEAR(st.warm_restarts / cycles, 14.0, 0.2);
+  EXPECT_EQ(st.reinits, 0);
   EXPECT_NEAR(st.root_events / cycles, 20.0, 0.2);
   // What is left of the start-up transient (rtol 1e-6; measured 9.3e-3, 0.094 deg, 0.76 MW,
   // largest over the first cycles): the periodic start leaves the harmonics of the rest of the
