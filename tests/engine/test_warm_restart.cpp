@@ -128,3 +128,110 @@ TEST(WarmRestart, SavesTheClimbBackFromOrderOne) {
   EXPECT_LT(warm.res.stats.jacobian_evals + 5, cold.res.stats.jacobian_evals);
   EXPECT_LT(warm.res.stats.steps, cold.res.stats.steps);
 }
+
+namespace {
+
+constexpr double kOmega1 = 2 * M_PI, kOmega2 = 6 * M_PI;  // rad/s, before and after the switch
+constexpr double kSwitch = 0.8;                           // s
+
+// An oscillator whose frequency triples at kSwitch: u' = omega v, v' = -omega u, so u and v are
+// continuous but u', v' and every higher derivative jump, and the new mode's curvature
+// (u'' = -omega2^2 u) is nowhere in the old history. w = u^2 + v u an algebraic follower whose
+// derivatives jump with them.
+class SwitchedOscillator : public Block<SwitchedOscillator, 3, 3> {
+ public:
+  SwitchedOscillator() : Block("o") {}
+  std::string kind() const override { return "test"; }
+  enum { U, V, W };
+  void declare(Layout& l) override {
+    declare_own(
+        l, {{"u", VarType::Differential}, {"v", VarType::Differential}, {"w", VarType::Algebraic}});
+  }
+  void connect(const Layout&) override {}
+  void initialise(double, double* y, double* yp) override {
+    y[var_[U]] = 1;
+    yp[var_[V]] = -kOmega1;
+    y[var_[W]] = 1;
+  }
+  template <class S>
+  void eval(double, const S* x, const S* xp, S* f) const {
+    f[U] = xp[U] - omega_ * x[V];
+    f[V] = xp[V] + omega_ * x[U];
+    f[W] = x[W] - x[U] * x[U] - x[V] * x[U];
+  }
+  int num_roots() const override { return 1; }
+  void roots(double t, const double*, const double*, double* g) const override {
+    g[0] = t - kSwitch;
+  }
+  bool on_root(int, int, double, double* y, double* yp) override {
+    if (omega_ == kOmega2) return false;
+    omega_ = kOmega2;
+    yp[var_[U]] = omega_ * y[var_[V]];
+    yp[var_[V]] = -omega_ * y[var_[U]];
+    return true;
+  }
+  bool root_keeps_consistency(int) const override { return true; }
+  // The closed form: a rotation at omega1, then at omega2 from the switch.
+  static void exact(double t, double& u, double& v) {
+    const double ts = std::min(t, kSwitch);
+    const double us = std::cos(kOmega1 * ts), vs = -std::sin(kOmega1 * ts);
+    const double a = kOmega2 * std::max(0.0, t - kSwitch);
+    u = us * std::cos(a) + vs * std::sin(a);
+    v = -us * std::sin(a) + vs * std::cos(a);
+  }
+
+ private:
+  double omega_ = kOmega1;
+};
+
+struct SwitchRun {
+  RunResult res;
+  double worst_u = 0, worst_w = 0;
+};
+
+SwitchRun run_switch(bool warm) {
+  System sys;
+  sys.emplace<SwitchedOscillator>();
+  sys.finalise();
+  SolverOptions o;
+  o.rtol = 1e-7;
+  o.atol = 1e-9;
+  o.record_dt = 0.01;
+  o.warm_restarts = warm;
+  SwitchRun r;
+  r.res = run_from_start(sys, o, 1.5, [&](double t, const double* yy) {
+    double u, v;
+    SwitchedOscillator::exact(t, u, v);
+    r.worst_u = std::max({r.worst_u, std::fabs(yy[0] - u), std::fabs(yy[1] - v)});
+    r.worst_w = std::max(r.worst_w, std::fabs(yy[2] - yy[0] * yy[0] - yy[1] * yy[0]));
+  });
+  return r;
+}
+
+}  // namespace
+
+TEST(WarmRestart, AJumpInEveryDerivativeRestartsWarmFromTheNewModesTaylorTerms) {
+  const SwitchRun warm = run_switch(true), cold = run_switch(false);
+  ASSERT_TRUE(warm.res.ok && cold.res.ok) << warm.res.message << cold.res.message;
+  EXPECT_EQ(warm.res.stats.warm_restarts, 1);
+  EXPECT_EQ(warm.res.stats.reinits, 0);
+  EXPECT_EQ(cold.res.stats.reinits, 1);
+  std::printf(
+      "warm: %.2e (follower %.2e), %ld steps, %ld at order 1, %ld Jacobians, %ld error-test "
+      "failures; cold: %.2e, %ld steps, %ld at order 1, %ld Jacobians, %ld failures\n",
+      warm.worst_u, warm.worst_w, warm.res.stats.steps, warm.res.stats.steps_at_order[1],
+      warm.res.stats.jacobian_evals, warm.res.stats.error_test_fails, cold.worst_u,
+      cold.res.stats.steps, cold.res.stats.steps_at_order[1], cold.res.stats.jacobian_evals,
+      cold.res.stats.error_test_fails);
+  // Against the closed form, to the accuracy rtol 1e-7 gives over the run (a few periods at
+  // the higher frequency), as good as the restart at order 1 within a factor of two.
+  EXPECT_LT(warm.worst_u, 1e-5);
+  EXPECT_LT(warm.worst_u, 2 * cold.worst_u + 1e-7);
+  EXPECT_LT(warm.worst_w, 2 * (1e-7 * 2 + 1e-9));
+  // The rebuilt history carries the new curvature: the cold restart climbs back from order 1
+  // through 7 more order-1 steps than the warm run takes, and IDA takes fewer steps and
+  // Jacobians warm (measured 789 / 93 against 817 / 107).
+  EXPECT_LE(warm.res.stats.steps_at_order[1] + 5, cold.res.stats.steps_at_order[1]);
+  EXPECT_LT(warm.res.stats.steps, cold.res.stats.steps);
+  EXPECT_LT(warm.res.stats.jacobian_evals, cold.res.stats.jacobian_evals);
+}
