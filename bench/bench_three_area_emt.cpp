@@ -24,6 +24,14 @@
 //   1.01x, pole_shift 18.6 s 1.08x (692 k steps, 25.7 k restarts, 140 k Jacobians, 0.72 ms per
 //   restart). Real time is met in this run, not with a margin that survives the host's
 //   run-to-run variation; the 5x stretch is far off.
+// Dec 25, a 2-core machine of the same kind but faster (the test suite 22 s against 35-40 s),
+// idle (load ~1 from this run), main at fd40b41 and then with warm restarts in EMT (the
+// history rebuilt for the new modes, gathered roots; docs/design.md §2 Events), run one after
+// the other: none 15.9 -> 12.6 s (1.26x -> 1.59x), lead_lag 16.5 -> 13.3 s (1.22x -> 1.51x),
+// pole_shift 16.0 -> 12.7 s (1.25x -> 1.57x); 699 k -> 551 k steps (583 -> 459 per cycle),
+// 137 k -> 66 k Jacobians, 31.4 -> 20.0 root events per cycle (the two TCSCs' crossings
+// gathered into one event), 25.8 k reinits -> 23 reinits and 16.8 k warm restarts (748 us of
+// wall per restart, its steps included, against 613).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -58,9 +66,12 @@ void BM_ThreeAreaAEmt(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(s.steps);
   state.counters["steps_per_cycle"] = s.steps / cycles;
   state.counters["root_events_per_cycle"] = s.root_events / cycles;
-  state.counters["restarts"] = static_cast<double>(s.reinits);
+  // Restarts: IDAReInit's and the warm ones (simulator.cpp), which keep IDA's order.
+  const long restarts = s.reinits + s.warm_restarts;
+  state.counters["restarts"] = static_cast<double>(restarts);
+  state.counters["warm_restarts"] = static_cast<double>(s.warm_restarts);
   state.counters["jacobians"] = static_cast<double>(s.jacobian_evals);
-  state.counters["wall_us_per_restart"] = s.reinits > 0 ? 1e6 * run.wall_s / s.reinits : 0;
+  state.counters["wall_us_per_restart"] = restarts > 0 ? 1e6 * run.wall_s / restarts : 0;
 }
 BENCHMARK(BM_ThreeAreaAEmt)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond);
 
