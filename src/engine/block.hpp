@@ -9,8 +9,8 @@
 // where x, xp are the local variables and f the local residuals (zeroed before the call).
 #pragma once
 
-#include <array>
 #include <Eigen/Core>
+#include <array>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "engine/component.hpp"
@@ -53,6 +53,21 @@ class Block : public Component {
     derived().eval(t, x.data(), xd.data(), f.data());
     for (int i = 0; i < NE; ++i)
       for (int j = 0; j < NV; ++j) values[slots_[i * NV + j]] += f[i].derivatives()[j];
+  }
+
+  bool jacobian_by_column(double t, const double* y, const double* yp, const double* a,
+                          const double* b, double* values) const override {
+    std::array<AD, NV> x, xd;
+    std::array<AD, NE> f;
+    for (int j = 0; j < NV; ++j) {
+      x[j] = AD(y[var_[j]], a[var_[j]] * Eigen::Matrix<double, NV, 1>::Unit(j));
+      xd[j] = AD(yp[var_[j]], b[var_[j]] * Eigen::Matrix<double, NV, 1>::Unit(j));
+    }
+    for (int i = 0; i < NE; ++i) f[i] = AD(0.0, Eigen::Matrix<double, NV, 1>::Zero());
+    derived().eval(t, x.data(), xd.data(), f.data());
+    for (int i = 0; i < NE; ++i)
+      for (int j = 0; j < NV; ++j) values[slots_[i * NV + j]] += f[i].derivatives()[j];
+    return true;
   }
 
  protected:

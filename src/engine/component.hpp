@@ -47,7 +47,9 @@ class Layout {
 };
 
 // Whether a Component::picked_signals() call asks for the component's signal k (nullptr: all).
-inline bool signal_picked(const char* picked, int k) { return !picked || picked[k] != 0; }
+inline bool signal_picked(const char* picked, int k) {
+  return !picked || picked[k] != 0;
+}
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
 
@@ -76,6 +78,15 @@ class Component {
   // Adds a*dF/dy + b*dF/dy' into the CSC values at slots_ (IDA uses a = 1, b = cj).
   virtual void jacobian(double t, const double* y, const double* yp, double a, double b,
                         double* values) const = 0;
+  // The same with a weight per column: adds a[j] dF/dy_j + b[j] dF/dy'_j (a, b indexed by
+  // global variable) in one evaluation, e.g. the matrix of a consistent initialisation
+  // (simulator.cpp, warm restarts). False if not provided: System combines two jacobian() calls.
+  virtual bool jacobian_by_column(double /*t*/, const double* /*y*/, const double* /*yp*/,
+                                  const double* /*a*/, const double* /*b*/,
+                                  double* /*values*/) const {
+    return false;
+  }
+  const std::vector<int>& slots() const { return slots_; }
 
   // --- initialisation
   virtual int init_rank() const { return 0; }
@@ -85,7 +96,8 @@ class Component {
   // --- hybrid behaviour
   virtual int num_roots() const { return 0; }
   // Root functions g_i; a mode change happens where one crosses zero.
-  virtual void roots(double /*t*/, const double* /*y*/, const double* /*yp*/, double* /*g*/) const {}
+  virtual void roots(double /*t*/, const double* /*y*/, const double* /*yp*/, double* /*g*/) const {
+  }
   // +1: only rising crossings, -1: only falling, 0: both.
   virtual int root_direction(int /*i*/) const { return 0; }
   // Called when root i crossed in `direction`; returns true if the equations changed.
@@ -102,13 +114,17 @@ class Component {
   virtual bool root_keeps_consistency(int /*i*/) const { return false; }
   // After re-initialisation: re-check modes against the new consistent point (e.g. a limiter that
   // the jump pushed back inside its band). Returns true if a mode changed.
-  virtual bool settle_modes(double /*t*/, const double* /*y*/, const double* /*yp*/) { return false; }
+  virtual bool settle_modes(double /*t*/, const double* /*y*/, const double* /*yp*/) {
+    return false;
+  }
   // Staged recovery when no consistent point can be found after an event: switch to the mode
   // most likely to have an algebraic solution (a load to constant impedance at its pre-event
   // voltage), given the state just before the event. Returns true if a mode changed (a component
   // that needs no relaxing returns false); settle_modes() later returns the component to its
   // normal mode where it can.
-  virtual bool relax_for_consistency(double /*t*/, const double* /*y*/, const double* /*yp*/) { return false; }
+  virtual bool relax_for_consistency(double /*t*/, const double* /*y*/, const double* /*yp*/) {
+    return false;
+  }
   // Timed events (fault on/off, breaker command, controller sample): next instant strictly after t.
   virtual double next_event_time(double /*t*/) const { return kNever; }
   // Called with an instant this component returned from next_event_time, exactly that value, and
@@ -119,7 +135,8 @@ class Component {
   // --- outputs
   // Signal names, full: "<kind>.<id>.<quantity>_<unit>".
   virtual void signal_names(std::vector<std::string>& /*names*/) const {}
-  virtual void signals(double /*t*/, const double* /*y*/, const double* /*yp*/, double* /*out*/) const {}
+  virtual void signals(double /*t*/, const double* /*y*/, const double* /*yp*/,
+                       double* /*out*/) const {}
   // The same for the signals a caller picked: picked[k] != 0 for the k-th of this component's
   // signal_names() that must be written (nullptr: all of them); the others may be left as they
   // were. A recorder asks only for what it records, so a component whose signals cost unequally

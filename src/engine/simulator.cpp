@@ -65,6 +65,8 @@ struct Simulator::Impl {
     }
     written.assign(n, 0);
     id_v = sys.id_vector();
+    alg_v.resize(n);
+    for (int i = 0; i < n; ++i) alg_v[i] = 1.0 - id_v[i];
     klu_defaults(&klu_c);
     klu_c.ordering = 0;  // AMD, as for IDA's KLU
     A = SUNSparseMatrix(n, n, sys.nnz(), CSC_MAT, ctx);
@@ -412,22 +414,23 @@ struct Simulator::Impl {
   // differential, u2 algebraic) with the same M. Each is evaluated by central differences along
   // the curve from the old polynomial's derivatives, and one solve with M corrects them (exact
   // but for the difference's O(eps^2)). Differential u1 are the y' the cheap restart already has
-  // (the owners wrote theirs). Cost: two Jacobians, a factorisation, five residuals.
+  // (the owners wrote theirs). Cost: one Jacobian (by column), a (re)factorisation, five
+  // residuals.
   std::vector<double> jy_m, jyp_m, m_val, rhs_m, g_m, g_p, g_0, y_c, yp_c;
-  std::vector<char> m_in;  // entries of the system's pattern in M (ever nonzero)
+  std::vector<double> alg_v;  // 1 - id: the weight of dF/dy per column in M
+  std::vector<char> m_in;     // entries of the system's pattern in M (ever nonzero)
   std::vector<int> m_col, m_row, m_src;
   std::array<std::vector<double>, 4> u, d_old;  // new mode's / old polynomial's k-th derivatives
   std::vector<double> id_v;
   klu_common klu_c{};
   klu_symbolic* klu_s = nullptr;
   klu_numeric* klu_n = nullptr;
+  double m_rcond = 0;  // of the last full factorisation of M
 
   bool factor_mode_matrix(double te, const double* yv, const double* u1) {
     const int n = sys.size(), nnz = sys.nnz();
     jy_m.resize(nnz);
-    jyp_m.resize(nnz);
-    sys.jacobian(te, yv, u1, 1.0, 0.0, jy_m.data());
-    sys.jacobian(te, yv, u1, 0.0, 1.0, jyp_m.data());
+    sys.jacobian_by_column(te, yv, u1, alg_v.data(), id_v.data(), jy_m.data(), jyp_m);
     if (m_in.empty()) {
       m_in.assign(nnz, 0);
       for (int c = 0; c < n; ++c)
@@ -435,9 +438,8 @@ struct Simulator::Impl {
           if (sys.row_idx()[k] == c) m_in[k] = 1;
     }
     bool grew = !klu_s;
-    for (int c = 0; c < n; ++c)
-      for (int k = sys.col_ptr()[c]; k < sys.col_ptr()[c + 1]; ++k)
-        if (!m_in[k] && (id_v[c] > 0.5 ? jyp_m[k] : jy_m[k]) != 0.0) m_in[k] = 1, grew = true;
+    for (int k = 0; k < nnz; ++k)
+      if (!m_in[k] && jy_m[k] != 0.0) m_in[k] = 1, grew = true;
     if (grew) {
       m_col.assign(n + 1, 0);
       m_row.clear();
@@ -453,12 +455,19 @@ struct Simulator::Impl {
       if (!klu_s) return false;
     }
     m_val.resize(m_src.size());
-    for (int c = 0; c < n; ++c)
-      for (int j = m_col[c]; j < m_col[c + 1]; ++j)
-        m_val[j] = id_v[c] > 0.5 ? jyp_m[m_src[j]] : jy_m[m_src[j]];
+    for (std::size_t j = 0; j < m_src.size(); ++j) m_val[j] = jy_m[m_src[j]];
+    // Same pattern: the last factorisation's pivot order, unless its pivots have shrunk (KLU's
+    // rcond, min / max |U_ii|, a thousand times below that of the last full factorisation);
+    // a full factorisation with pivoting otherwise.
+    if (klu_n && !grew &&
+        klu_refactor(m_col.data(), m_row.data(), m_val.data(), klu_s, klu_n, &klu_c) &&
+        klu_rcond(klu_s, klu_n, &klu_c) && klu_c.rcond > 1e-3 * m_rcond)
+      return true;
     if (klu_n) klu_free_numeric(&klu_n, &klu_c);
     klu_n = klu_factor(m_col.data(), m_row.data(), m_val.data(), klu_s, &klu_c);
-    return klu_n != nullptr && klu_c.status == KLU_OK;
+    if (!klu_n || klu_c.status != KLU_OK || !klu_rcond(klu_s, klu_n, &klu_c)) return false;
+    m_rcond = klu_c.rcond;
+    return true;
   }
 
   // G(s) along the Taylor curve of u into out.

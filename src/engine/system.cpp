@@ -1,13 +1,13 @@
 #include "engine/system.hpp"
 
-#include "engine/instant.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+
+#include "engine/instant.hpp"
 
 namespace tcsim::engine {
 
@@ -39,7 +39,8 @@ int Layout::find(const std::string& name) const {
 
 int Layout::require(const std::string& name, const std::string& who) const {
   const int k = find(name);
-  if (k < 0) throw std::runtime_error(fmt::format("{}: needs '{}', which no component declares", who, name));
+  if (k < 0)
+    throw std::runtime_error(fmt::format("{}: needs '{}', which no component declares", who, name));
   return k;
 }
 
@@ -87,13 +88,16 @@ void System::finalise() {
     row_idx_[k] = static_cast<int>(keys[k] % n);
     ++col_ptr_[keys[k] / n + 1];
   }
+  slot_col_.resize(keys.size());
+  for (size_t k = 0; k < keys.size(); ++k) slot_col_[k] = static_cast<int>(keys[k] / n);
   std::partial_sum(col_ptr_.begin(), col_ptr_.end(), col_ptr_.begin());
   for (size_t c = 0; c < comps_.size(); ++c) {
     std::vector<int> slots;
     slots.reserve(per_comp[c].size());
     for (auto [r, col] : per_comp[c]) {
       const long key = col * n + r;
-      slots.push_back(static_cast<int>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin()));
+      slots.push_back(
+          static_cast<int>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin()));
     }
     comps_[c]->set_slots(std::move(slots));
   }
@@ -141,6 +145,27 @@ void System::jacobian(double t, const double* y, const double* yp, double a, dou
                       double* values) const {
   std::fill(values, values + nnz(), 0.0);
   for (const auto& c : comps_) c->jacobian(t, y, yp, a, b, values);
+}
+
+void System::jacobian_by_column(double t, const double* y, const double* yp, const double* a,
+                                const double* b, double* values,
+                                std::vector<double>& scratch) const {
+  std::fill(values, values + nnz(), 0.0);
+  scratch.resize(2 * static_cast<std::size_t>(nnz()));
+  double* jy = scratch.data();
+  double* jyp = jy + nnz();
+  for (const auto& c : comps_) {
+    if (c->jacobian_by_column(t, y, yp, a, b, values)) continue;
+    // Its dF/dy and dF/dy' apart, at its own slots only (several may share one).
+    for (int k : c->slots()) jy[k] = jyp[k] = 0.0;
+    c->jacobian(t, y, yp, 1.0, 0.0, jy);
+    c->jacobian(t, y, yp, 0.0, 1.0, jyp);
+    for (int k : c->slots()) {
+      const int j = slot_col_[k];
+      values[k] += a[j] * jy[k] + b[j] * jyp[k];
+      jy[k] = jyp[k] = 0.0;  // shared slots are added once
+    }
+  }
 }
 
 void System::roots(double t, const double* y, const double* yp, double* g) const {
@@ -254,8 +279,8 @@ std::string ResidualReport::str(int max_lines) const {
   return s;
 }
 
-void System::signals(double t, const double* y, const double* yp, double* out, const std::vector<int>& owners,
-                     const std::vector<char>& picked) const {
+void System::signals(double t, const double* y, const double* yp, double* out,
+                     const std::vector<int>& owners, const std::vector<char>& picked) const {
   for (int c : owners)
     comps_[c]->picked_signals(t, y, yp, picked.data() + signal_offset_[c], out + signal_offset_[c]);
 }
@@ -271,7 +296,8 @@ int System::signal_owner(int signal) const {
 
 void System::signals(double t, const double* y, const double* yp, double* out) const {
   for (size_t c = 0; c < comps_.size(); ++c)
-    if (signal_offset_[c + 1] > signal_offset_[c]) comps_[c]->signals(t, y, yp, out + signal_offset_[c]);
+    if (signal_offset_[c + 1] > signal_offset_[c])
+      comps_[c]->signals(t, y, yp, out + signal_offset_[c]);
 }
 
 }  // namespace tcsim::engine

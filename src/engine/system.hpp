@@ -56,6 +56,10 @@ class System {
   // values[k] for the CSC pattern below: a*dF/dy + b*dF/dy'.
   void jacobian(double t, const double* y, const double* yp, double a, double b,
                 double* values) const;
+  // values[k]: a[j] dF/dy_j + b[j] dF/dy'_j for column j of entry k (Component::
+  // jacobian_by_column); scratch holds 2 nnz() doubles for the components without it.
+  void jacobian_by_column(double t, const double* y, const double* yp, const double* a,
+                          const double* b, double* values, std::vector<double>& scratch) const;
   const std::vector<int>& col_ptr() const { return col_ptr_; }
   const std::vector<int>& row_idx() const { return row_idx_; }
   int nnz() const { return static_cast<int>(row_idx_.size()); }
@@ -89,14 +93,15 @@ class System {
   // Only the signals of `owners` (component indices, from signal_owner), each at its place in out;
   // of those, only the ones with picked[j] != 0 (j over signal_names()) need be computed
   // (Component::picked_signals): the others in out are left as they were.
-  void signals(double t, const double* y, const double* yp, double* out, const std::vector<int>& owners,
-               const std::vector<char>& picked) const;
+  void signals(double t, const double* y, const double* yp, double* out,
+               const std::vector<int>& owners, const std::vector<char>& picked) const;
   int signal_owner(int signal) const;  // index of the component computing signal_names()[signal]
 
  private:
   std::vector<std::unique_ptr<Component>> comps_;
   Layout layout_;
   std::vector<int> col_ptr_, row_idx_;
+  std::vector<int> slot_col_;     // column of each CSC entry
   std::vector<int> root_offset_;  // per component, into the concatenated roots
   std::vector<int> root_comps_;   // the components with roots (IDA evaluates them every step)
   std::vector<int> signal_offset_;

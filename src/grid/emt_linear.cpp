@@ -17,6 +17,13 @@ void EmtLinear::jacobian(double, const double*, const double*, double a, double 
     values[slots_[k]] += a * terms_[k].g + b * terms_[k].c;
 }
 
+bool EmtLinear::jacobian_by_column(double, const double*, const double*, const double* a,
+                                   const double* b, double* values) const {
+  for (std::size_t k = 0; k < terms_.size(); ++k)
+    values[slots_[k]] += a[terms_[k].col] * terms_[k].g + b[terms_[k].col] * terms_[k].c;
+  return true;
+}
+
 void EmtLinear::add3(const Phases& rows, const Phases& cols, const Mat3& g, const Mat3& c,
                      bool keep_zeros) {
   for (int i = 0; i < 3; ++i)

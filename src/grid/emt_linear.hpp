@@ -76,6 +76,8 @@ class EmtLinear : public engine::Component {
   void residual(double t, const double* y, const double* yp, double* F) const override;
   void jacobian(double t, const double* y, const double* yp, double a, double b,
                 double* values) const override;
+  bool jacobian_by_column(double t, const double* y, const double* yp, const double* a,
+                          const double* b, double* values) const override;
 
  protected:
   struct Term {

@@ -278,6 +278,22 @@ TEST(TcscEmtNetwork, JacobianIsExactWithTheValvesInEveryMode) {
     const auto chk = engine::check_jacobian(rig.sys, t0, y, yp);
     EXPECT_LT(chk.max_rel_error, 1e-6) << chk.str(rig.sys);
     EXPECT_EQ(chk.missing_entries, 0);
+    // The one-pass Jacobian with a weight per column (the warm restart's matrix) is the two
+    // partial Jacobians combined column by column, for the network's linear terms, the
+    // machines' and the TCSC's blocks alike.
+    const int n = rig.sys.size(), nnz = rig.sys.nnz();
+    std::vector<double> a(n), b(n), jy(nnz), jyp(nnz), by_col(nnz), scratch;
+    for (int j = 0; j < n; ++j) a[j] = 1.0 + 0.25 * (j % 3), b[j] = 0.5 * (j % 4);
+    rig.sys.jacobian(t0, y.data(), yp.data(), 1.0, 0.0, jy.data());
+    rig.sys.jacobian(t0, y.data(), yp.data(), 0.0, 1.0, jyp.data());
+    rig.sys.jacobian_by_column(t0, y.data(), yp.data(), a.data(), b.data(), by_col.data(), scratch);
+    double worst = 0;
+    for (int c = 0; c < n; ++c)
+      for (int e = rig.sys.col_ptr()[c]; e < rig.sys.col_ptr()[c + 1]; ++e) {
+        const double want = a[c] * jy[e] + b[c] * jyp[e];
+        worst = std::max(worst, std::fabs(by_col[e] - want) / (1.0 + std::fabs(want)));
+      }
+    EXPECT_LT(worst, 1e-14);
   }
   for (int m = 0; m < 3; ++m) EXPECT_GT(seen[m], 0) << "valve mode " << m;
 }
