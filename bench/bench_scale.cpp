@@ -131,6 +131,17 @@
 // that load); BM_ScaleRun/2 (the whole run in process) 0.156 s, 64x. Callgrind, whole process:
 // 1 528 M (main 9794b7b) -> 1 435 M with both (all threads, the writer's 87 M included). From
 // the rtol 1e-9 run: 1.53e-3 deg / 0.057 MW (cold 1.32e-3 deg / 0.042 MW).
+// Dec 25 (a faster 2-core host, idle; main fd40b41 against the history rebuilt for the new
+// modes, which makes all 40 events warm, and its matrix in one Jacobian pass, refactorised):
+// BM_ScaleFault/2 84.5 -> 75.3 ms (122x -> 138x), 2 102 -> 1 571 steps; BM_ScaleRun/2 96.0 ->
+// 83.0 ms (104x -> 121x); WECC (/3) 161 -> 108 ms, 2 160 -> 1 413 steps; cold restarts
+// unchanged (2 219 steps). `tcsim run`, whole process, medians of 20 interleaved: 0.112 ->
+// 0.098 s (89x -> 102x). The step count at rtol 1e-6 is a lucky point: rtol within +-1 % of it
+// gives 1 585-1 956 steps, 0.074-0.089 s of integration and 0.099-0.113 s for the process
+// (89-101x), so 100x for the whole process is met at the case's settings without a margin;
+// the integration alone stays above 110x throughout. Callgrind, whole process: 1 367 M (the
+// first rebuild, two Jacobians and a fresh factorisation per restart: 3.1 M instructions each)
+// -> 1 172 M (2.1 M per restart). From the rtol 1e-9 run: 1.79e-3 deg / 0.060 MW.
 //
 //   build/bench/tcsim_bench --benchmark_filter=Scale
 #include <benchmark/benchmark.h>
