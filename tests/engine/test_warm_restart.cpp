@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "engine/block.hpp"
 #include "engine/simulator.hpp"
@@ -72,17 +73,24 @@ struct RampRun {
   double worst_u = 0, worst_z = 0, worst_w = 0;
 };
 
-RampRun run_ramp(bool warm) {
+// One device alone from its initial point at rtol 1e-7, with or without warm restarts.
+template <class Device>
+RunResult run_alone(bool warm, double t_end, double record_dt,
+                    const std::function<void(double, const double*)>& record) {
   System sys;
-  sys.emplace<HeldRamp>();
+  sys.emplace<Device>();
   sys.finalise();
   SolverOptions o;
   o.rtol = 1e-7;
   o.atol = 1e-9;
-  o.record_dt = 0.05;
+  o.record_dt = record_dt;
   o.warm_restarts = warm;
+  return run_from_start(sys, o, t_end, record);
+}
+
+RampRun run_ramp(bool warm) {
   RampRun r;
-  r.res = run_from_start(sys, o, 3.0, [&](double t, const double* yy) {
+  r.res = run_alone<HeldRamp>(warm, 3.0, 0.05, [&](double t, const double* yy) {
     r.worst_u = std::max(r.worst_u, std::fabs(yy[0] - std::cos(kOmega * t)));
     r.worst_z = std::max(r.worst_z, std::fabs(yy[2] - HeldRamp::z_exact(t)));
     r.worst_w = std::max(r.worst_w, std::fabs(yy[3] - yy[0] - yy[2]));
@@ -190,16 +198,8 @@ struct SwitchRun {
 };
 
 SwitchRun run_switch(bool warm) {
-  System sys;
-  sys.emplace<SwitchedOscillator>();
-  sys.finalise();
-  SolverOptions o;
-  o.rtol = 1e-7;
-  o.atol = 1e-9;
-  o.record_dt = 0.01;
-  o.warm_restarts = warm;
   SwitchRun r;
-  r.res = run_from_start(sys, o, 1.5, [&](double t, const double* yy) {
+  r.res = run_alone<SwitchedOscillator>(warm, 1.5, 0.01, [&](double t, const double* yy) {
     double u, v;
     SwitchedOscillator::exact(t, u, v);
     r.worst_u = std::max({r.worst_u, std::fabs(yy[0] - u), std::fabs(yy[1] - v)});
