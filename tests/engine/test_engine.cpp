@@ -615,3 +615,76 @@ TEST(Engine, JacobianEntriesZeroAtTheStartJoinTheFactorisedPattern) {
   EXPECT_EQ(res.stats.pattern_entries, 9);
   EXPECT_EQ(res.stats.factorised_entries, 7);
 }
+
+namespace {
+
+// A hand-written component without jacobian_by_column, adding into the RLC's algebraic row:
+// F[v_L] += k i^2 + m v_C' + c i, the i entry listed twice (two terms sharing one slot).
+class SharedRow : public Component {
+ public:
+  SharedRow() : Component("share") {}
+  std::string kind() const override { return "test"; }
+  void declare(Layout&) override {}
+  void connect(const Layout& l) override {
+    i_ = l.require("test.rlc.i", name());
+    vc_ = l.require("test.rlc.v_C", name());
+    row_ = l.require("test.rlc.v_L", name());
+  }
+  void pattern(std::vector<std::pair<int, int>>& e) const override {
+    e.push_back({row_, i_});
+    e.push_back({row_, vc_});
+    e.push_back({row_, i_});
+  }
+  void residual(double, const double* y, const double* yp, double* F) const override {
+    F[row_] += kK * y[i_] * y[i_] + kM * yp[vc_] + kC * y[i_];
+  }
+  void jacobian(double, const double* y, const double*, double a, double b,
+                double* values) const override {
+    values[slots_[0]] += a * 2 * kK * y[i_];
+    values[slots_[1]] += b * kM;
+    values[slots_[2]] += a * kC;
+  }
+  void initialise(double, double*, double*) override {}
+
+ private:
+  static constexpr double kK = 0.3, kM = 0.7, kC = -1.1;
+  int i_ = -1, vc_ = -1, row_ = -1;
+};
+
+}  // namespace
+
+TEST(Engine, JacobianByColumnCombinesThePartialJacobiansPerColumn) {
+  // The one-pass Jacobian with a weight per column (Block's, by automatic differentiation) and
+  // the fallback for a component without it (two jacobian() calls combined at its own slots),
+  // the two adding into the same entries.
+  System sys;
+  sys.emplace<SeriesRlc>(1.0, 0.5, 0.2, 0.1);
+  sys.emplace<SharedRow>();
+  sys.finalise();
+  std::vector<double> y = {0.4, -0.3, 0.8}, yp = {1.5, 2.5, 0.0};
+  const int n = sys.size(), nnz = sys.nnz();
+  std::vector<double> a = {1.0, 0.0, 2.0}, b = {3.0, 1.0, 0.0};
+  std::vector<double> jy(nnz), jyp(nnz), by_col(nnz), scratch;
+  sys.jacobian(0.1, y.data(), yp.data(), 1.0, 0.0, jy.data());
+  sys.jacobian(0.1, y.data(), yp.data(), 0.0, 1.0, jyp.data());
+  sys.jacobian_by_column(0.1, y.data(), yp.data(), a.data(), b.data(), by_col.data(), scratch);
+  for (int c = 0; c < n; ++c)
+    for (int k = sys.col_ptr()[c]; k < sys.col_ptr()[c + 1]; ++k)
+      EXPECT_DOUBLE_EQ(by_col[k], a[c] * jy[k] + b[c] * jyp[k])
+          << "row " << sys.row_idx()[k] << ", column " << c;
+  // The shared row's entries: dF[v_L]/di = -R + 2 k i + c (weight a_i = 1), dF[v_L]/dv_C' = m
+  // (weight b_vC = 1) beside the RLC's dF[v_L]/dv_C = -1 (weight a_vC = 0).
+  const int row = 2;
+  int seen = 0;
+  for (int k = sys.col_ptr()[0]; k < sys.col_ptr()[1]; ++k) {
+    if (sys.row_idx()[k] != row) continue;
+    EXPECT_DOUBLE_EQ(by_col[k], -0.5 + 2 * 0.3 * 0.4 - 1.1);
+    ++seen;
+  }
+  for (int k = sys.col_ptr()[1]; k < sys.col_ptr()[2]; ++k) {
+    if (sys.row_idx()[k] != row) continue;
+    EXPECT_DOUBLE_EQ(by_col[k], 0.7);
+    ++seen;
+  }
+  EXPECT_EQ(seen, 2);
+}
