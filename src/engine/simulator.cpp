@@ -416,7 +416,7 @@ struct Simulator::Impl {
   // but for the difference's O(eps^2)). Differential u1 are the y' the cheap restart already has
   // (the owners wrote theirs). Cost: one Jacobian (by column), a (re)factorisation, five
   // residuals.
-  std::vector<double> jy_m, jyp_m, m_val, rhs_m, g_m, g_p, g_0, y_c, yp_c;
+  std::vector<double> jy_m, jac_scratch, m_val, rhs_m, g_m, g_p, g_0, y_c, yp_c;
   std::vector<double> alg_v;  // 1 - id: the weight of dF/dy per column in M
   std::vector<char> m_in;     // entries of the system's pattern in M (ever nonzero)
   std::vector<int> m_col, m_row, m_src;
@@ -430,7 +430,7 @@ struct Simulator::Impl {
   bool factor_mode_matrix(double te, const double* yv, const double* u1) {
     const int n = sys.size(), nnz = sys.nnz();
     jy_m.resize(nnz);
-    sys.jacobian_by_column(te, yv, u1, alg_v.data(), id_v.data(), jy_m.data(), jyp_m);
+    sys.jacobian_by_column(te, yv, u1, alg_v.data(), id_v.data(), jy_m.data(), jac_scratch);
     if (m_in.empty()) {
       m_in.assign(nnz, 0);
       for (int c = 0; c < n; ++c)
