@@ -168,8 +168,7 @@ int build_checked_model(const io::CaseSpec& spec, const std::string& case_path, 
   } catch (const engine::InitialisationError& e) {
     // The models' data do not admit the power-flow operating point (e.g. an exciter ceiling
     // below the field voltage the point needs): the case must change, so it is bad input.
-    errors.push_back(
-        fmt::format("{}: initialisation from the power flow: {}", case_path, e.what()));
+    errors.push_back(fmt::format("{}: initialisation from the power flow: {}", case_path, e.what()));
     return kBadInput;
   }
   // Residuals above this after the models' own initialisation mean a model's back-solve is
@@ -210,8 +209,7 @@ CaseRun simulate_case(const io::CaseSpec& spec, const std::string& case_path,
   std::unique_ptr<io::CsvStream> stream;
   if (!stream_csv.empty()) {
     try {
-      if (const fs::path dir = fs::path(stream_csv).parent_path(); !dir.empty())
-        fs::create_directories(dir);
+      if (const fs::path dir = fs::path(stream_csv).parent_path(); !dir.empty()) fs::create_directories(dir);
       stream = std::make_unique<io::CsvStream>(stream_csv, rec->series().names);
     } catch (const std::exception& e) {
       run.errors.push_back(fmt::format("writing results: {}", e.what()));
@@ -279,10 +277,11 @@ std::string summary_json(const io::CaseSpec& spec, const CaseRun& run) {
       "}}\n",
       r.ok ? "ok" : "failed", json_string(spec.name), spec.simulation.formulation,
       spec.simulation.t_end, simulated, wall_s, wall_s > 0 ? simulated / wall_s : 0.0,
-      run.setup_wall_s, s.steps, s.residual_evals, s.jacobian_evals, s.nonlinear_iters,
-      s.error_test_fails, s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits,
-      s.consistency_solves, s.cheap_restarts, s.warm_restarts, s.consistency_fallbacks,
-      run.series.names.size(), run.rows, json_string(r.message));
+      run.setup_wall_s, s.steps,
+      s.residual_evals, s.jacobian_evals, s.nonlinear_iters, s.error_test_fails,
+      s.nonlinear_conv_fails, s.time_events, s.root_events, s.reinits, s.consistency_solves,
+      s.cheap_restarts, s.warm_restarts, s.consistency_fallbacks, run.series.names.size(),
+      run.rows, json_string(r.message));
 }
 
 void write_case_run(const io::CaseSpec& spec, const CaseRun& run, const std::string& dir) {

@@ -9,8 +9,8 @@
 // where x, xp are the local variables and f the local residuals (zeroed before the call).
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
+#include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "engine/component.hpp"
@@ -43,30 +43,14 @@ class Block : public Component {
 
   void jacobian(double t, const double* y, const double* yp, double a, double b,
                 double* values) const override {
-    std::array<AD, NV> x, xd;
-    std::array<AD, NE> f;
-    for (int j = 0; j < NV; ++j) {
-      x[j] = AD(y[var_[j]], a * Eigen::Matrix<double, NV, 1>::Unit(j));
-      xd[j] = AD(yp[var_[j]], b * Eigen::Matrix<double, NV, 1>::Unit(j));
-    }
-    for (int i = 0; i < NE; ++i) f[i] = AD(0.0, Eigen::Matrix<double, NV, 1>::Zero());
-    derived().eval(t, x.data(), xd.data(), f.data());
-    for (int i = 0; i < NE; ++i)
-      for (int j = 0; j < NV; ++j) values[slots_[i * NV + j]] += f[i].derivatives()[j];
+    add_jacobian(
+        t, y, yp, [a](int) { return a; }, [b](int) { return b; }, values);
   }
 
   bool jacobian_by_column(double t, const double* y, const double* yp, const double* a,
                           const double* b, double* values) const override {
-    std::array<AD, NV> x, xd;
-    std::array<AD, NE> f;
-    for (int j = 0; j < NV; ++j) {
-      x[j] = AD(y[var_[j]], a[var_[j]] * Eigen::Matrix<double, NV, 1>::Unit(j));
-      xd[j] = AD(yp[var_[j]], b[var_[j]] * Eigen::Matrix<double, NV, 1>::Unit(j));
-    }
-    for (int i = 0; i < NE; ++i) f[i] = AD(0.0, Eigen::Matrix<double, NV, 1>::Zero());
-    derived().eval(t, x.data(), xd.data(), f.data());
-    for (int i = 0; i < NE; ++i)
-      for (int j = 0; j < NV; ++j) values[slots_[i * NV + j]] += f[i].derivatives()[j];
+    add_jacobian(
+        t, y, yp, [a](int col) { return a[col]; }, [b](int col) { return b[col]; }, values);
     return true;
   }
 
@@ -87,6 +71,24 @@ class Block : public Component {
   }
 
   const Derived& derived() const { return static_cast<const Derived&>(*this); }
+
+ private:
+  // Adds wy(j) dF/dy_j + wyp(j) dF/dy'_j at slots_, j the global column: the seeds of the
+  // forward-mode derivatives carry the weights.
+  template <class WeightY, class WeightYp>
+  void add_jacobian(double t, const double* y, const double* yp, WeightY wy, WeightYp wyp,
+                    double* values) const {
+    std::array<AD, NV> x, xd;
+    std::array<AD, NE> f;
+    for (int j = 0; j < NV; ++j) {
+      x[j] = AD(y[var_[j]], wy(var_[j]) * Eigen::Matrix<double, NV, 1>::Unit(j));
+      xd[j] = AD(yp[var_[j]], wyp(var_[j]) * Eigen::Matrix<double, NV, 1>::Unit(j));
+    }
+    for (int i = 0; i < NE; ++i) f[i] = AD(0.0, Eigen::Matrix<double, NV, 1>::Zero());
+    derived().eval(t, x.data(), xd.data(), f.data());
+    for (int i = 0; i < NE; ++i)
+      for (int j = 0; j < NV; ++j) values[slots_[i * NV + j]] += f[i].derivatives()[j];
+  }
 };
 
 }  // namespace tcsim::engine

@@ -47,9 +47,7 @@ class Layout {
 };
 
 // Whether a Component::picked_signals() call asks for the component's signal k (nullptr: all).
-inline bool signal_picked(const char* picked, int k) {
-  return !picked || picked[k] != 0;
-}
+inline bool signal_picked(const char* picked, int k) { return !picked || picked[k] != 0; }
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();
 
@@ -96,8 +94,7 @@ class Component {
   // --- hybrid behaviour
   virtual int num_roots() const { return 0; }
   // Root functions g_i; a mode change happens where one crosses zero.
-  virtual void roots(double /*t*/, const double* /*y*/, const double* /*yp*/, double* /*g*/) const {
-  }
+  virtual void roots(double /*t*/, const double* /*y*/, const double* /*yp*/, double* /*g*/) const {}
   // +1: only rising crossings, -1: only falling, 0: both.
   virtual int root_direction(int /*i*/) const { return 0; }
   // Called when root i crossed in `direction`; returns true if the equations changed.
@@ -114,17 +111,13 @@ class Component {
   virtual bool root_keeps_consistency(int /*i*/) const { return false; }
   // After re-initialisation: re-check modes against the new consistent point (e.g. a limiter that
   // the jump pushed back inside its band). Returns true if a mode changed.
-  virtual bool settle_modes(double /*t*/, const double* /*y*/, const double* /*yp*/) {
-    return false;
-  }
+  virtual bool settle_modes(double /*t*/, const double* /*y*/, const double* /*yp*/) { return false; }
   // Staged recovery when no consistent point can be found after an event: switch to the mode
   // most likely to have an algebraic solution (a load to constant impedance at its pre-event
   // voltage), given the state just before the event. Returns true if a mode changed (a component
   // that needs no relaxing returns false); settle_modes() later returns the component to its
   // normal mode where it can.
-  virtual bool relax_for_consistency(double /*t*/, const double* /*y*/, const double* /*yp*/) {
-    return false;
-  }
+  virtual bool relax_for_consistency(double /*t*/, const double* /*y*/, const double* /*yp*/) { return false; }
   // Timed events (fault on/off, breaker command, controller sample): next instant strictly after t.
   virtual double next_event_time(double /*t*/) const { return kNever; }
   // Called with an instant this component returned from next_event_time, exactly that value, and
@@ -135,8 +128,7 @@ class Component {
   // --- outputs
   // Signal names, full: "<kind>.<id>.<quantity>_<unit>".
   virtual void signal_names(std::vector<std::string>& /*names*/) const {}
-  virtual void signals(double /*t*/, const double* /*y*/, const double* /*yp*/,
-                       double* /*out*/) const {}
+  virtual void signals(double /*t*/, const double* /*y*/, const double* /*yp*/, double* /*out*/) const {}
   // The same for the signals a caller picked: picked[k] != 0 for the k-th of this component's
   // signal_names() that must be written (nullptr: all of them); the others may be left as they
   // were. A recorder asks only for what it records, so a component whose signals cost unequally

@@ -1,11 +1,11 @@
 #include "engine/simulator.hpp"
 
+#include "engine/instant.hpp"
+#include "engine/serial_vector_ops.hpp"
+
 #include <fmt/format.h>
 #include <ida/ida.h>
 #include <sundials/sundials_config.h>
-
-#include "engine/instant.hpp"
-#include "engine/serial_vector_ops.hpp"
 #if SUNDIALS_VERSION_MAJOR == 6
 #include <ida/ida_impl.h>  // IDA's history, for warm restarts
 #endif
@@ -88,8 +88,7 @@ struct Simulator::Impl {
     // if the old pivot order gives a small pivot ratio (SUNLinSolSetup_KLU's rcond test).
     if (LS) LS->ops->initialize = [](SUNLinearSolver) { return static_cast<int>(SUNLS_SUCCESS); };
     mem = IDACreate(ctx);
-    if (!y || !yp || !work || !y_rec || !yp_rec || !A || !LS || !mem)
-      throw std::runtime_error("IDA allocation failed");
+    if (!y || !yp || !work || !y_rec || !yp_rec || !A || !LS || !mem) throw std::runtime_error("IDA allocation failed");
   }
   ~Impl() {
     if (mem) IDAFree(&mem);
@@ -203,8 +202,7 @@ struct Simulator::Impl {
       const auto at = sys.abstol_vector(opt.atol);
       std::copy(at.begin(), at.end(), N_VGetArrayPointer(abstol));
       check(IDASVtolerances(mem, opt.rtol, abstol), "IDASVtolerances");
-      const auto idv = sys.id_vector();
-      std::copy(idv.begin(), idv.end(), N_VGetArrayPointer(id));
+      std::copy(id_v.begin(), id_v.end(), N_VGetArrayPointer(id));
       check(IDASetId(mem, id), "IDASetId");
       check(IDASetLinearSolver(mem, LS, A), "IDASetLinearSolver");
       check(IDASetJacFn(mem, jac_fn), "IDASetJacFn");
@@ -272,12 +270,11 @@ struct Simulator::Impl {
       }
     }
     if (vars.empty()) return {};
-    return fmt::format(
-        "after the event at t = {:.6f} s nothing is connected to {} any more: it is "
-        "isolated (its equations {} have no terms left), and an isolated node has no "
-        "solution. Keep one of its connections closed, or give it a device of its own (a load or a "
-        "shunt) so that its voltage is defined.",
-        t, owners, vars);
+    return fmt::format("after the event at t = {:.6f} s nothing is connected to {} any more: it is "
+                       "isolated (its equations {} have no terms left), and an isolated node has no "
+                       "solution. Keep one of its connections closed, or give it a device of its own (a load or a "
+                       "shunt) so that its voltage is defined.",
+                       t, owners, vars);
   }
 
   // Continuous mode changes. Most root events switch a limiter where its two modes agree (a
@@ -592,10 +589,7 @@ struct Simulator::Impl {
       ++M->ida_nge;
       // A crossing within the instant tolerance after te was fired at te (gather_roots): the
       // search starts from its far side.
-      const double tau = instant_tolerance(te);
-      N_VLinearSum(1.0, y, tau, yp, hist[0]);
-      g_plus.resize(sys.num_roots());
-      sys.roots(te + tau, N_VGetArrayPointer(hist[0]), ypv, g_plus.data());
+      roots_ahead(te, instant_tolerance(te));
       ++M->ida_nge;
       for (int i = 0; i < sys.num_roots(); ++i)
         if (M->ida_glo[i] * g_plus[i] < 0.0) M->ida_glo[i] = g_plus[i];
@@ -605,10 +599,7 @@ struct Simulator::Impl {
         zero = zero || M->ida_glo[i] == 0.0;
       }
       if (zero) {
-        const double small = std::max(M->ida_ttol / h, 0.1) * h;
-        N_VLinearSum(1.0, y, small, yp, hist[0]);
-        g_plus.resize(sys.num_roots());
-        sys.roots(te + small, N_VGetArrayPointer(hist[0]), ypv, g_plus.data());
+        roots_ahead(te, std::max(M->ida_ttol / h, 0.1) * h);
         ++M->ida_nge;
         for (int i = 0; i < sys.num_roots(); ++i)
           if (!M->ida_gactive[i] && g_plus[i] != 0.0) {
@@ -631,23 +622,26 @@ struct Simulator::Impl {
   // other, which IDA reports as two roots and two restarts. A function crosses there when its
   // sign at te + tolerance (y extrapolated along y') differs from its sign at te, in a
   // direction its component watches for. found[i] gets the crossing's direction.
-  std::vector<double> g_at, g_tau;
-  std::vector<int> root_dirs;
+  std::vector<double> g_at;    // root functions at te
+  std::vector<int> root_dirs;  // the directions IDA watches (init_ida, warm_restart)
   void gather_roots(double te, std::vector<int>& found) {
     const int nr = sys.num_roots();
     if (nr == 0) return;
     g_at.resize(nr);
-    g_tau.resize(nr);
-    if (root_dirs.empty()) root_dirs = sys.root_directions();
-    const double tau = instant_tolerance(te);
     sys.roots(te, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g_at.data());
-    N_VLinearSum(1.0, y, tau, yp, work);
-    sys.roots(te + tau, N_VGetArrayPointer(work), N_VGetArrayPointer(yp), g_tau.data());
+    roots_ahead(te, instant_tolerance(te));
     for (int i = 0; i < nr; ++i) {
-      if (found[i] != 0 || !(g_at[i] * g_tau[i] < 0.0)) continue;
-      const int dir = g_tau[i] > g_at[i] ? 1 : -1;
+      if (found[i] != 0 || !(g_at[i] * g_plus[i] < 0.0)) continue;
+      const int dir = g_plus[i] > g_at[i] ? 1 : -1;
       if (root_dirs[i] == 0 || root_dirs[i] == dir) found[i] = dir;
     }
+  }
+
+  // The root functions at te + s along y' (y + s y', in `work`) into g_plus.
+  void roots_ahead(double te, double s) {
+    g_plus.resize(sys.num_roots());
+    N_VLinearSum(1.0, y, s, yp, work);
+    sys.roots(te + s, N_VGetArrayPointer(work), N_VGetArrayPointer(yp), g_plus.data());
   }
 
   // Before the event's re-initialisation (IDA's history still describes the solution up to t).
@@ -887,8 +881,7 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
         res.ok = false;
         res.t_reached = tret;
         res.message = fmt::format(
-            "IDA failed at t = {:.6f} s: IDA_TOO_MUCH_WORK, {} internal steps (max_num_steps) "
-            "taken "
+            "IDA failed at t = {:.6f} s: IDA_TOO_MUCH_WORK, {} internal steps (max_num_steps) taken "
             "without reaching the next output at t = {:.6f} s{}; raise max_num_steps "
             "(simulation.max_num_steps in a case) or the step limit, or record less often; if the "
             "solution is running away instead, see the worst residual equations:\n{}",
@@ -910,7 +903,8 @@ RunResult Simulator::run(double t0, double t_end, std::vector<double>& yv, std::
       if (flag < 0) {
         res.ok = false;
         res.t_reached = tret;
-        const std::string local = flag == IDA_ERR_FAIL ? m.largest_local_errors(5) : std::string();
+        const std::string local =
+            flag == IDA_ERR_FAIL ? m.largest_local_errors(5) : std::string();
         res.message =
             fmt::format("IDA failed at t = {:.6f} s: {}{}\nworst residual equations:\n{}{}", tret,
                         flag_name(flag), m.last_error.empty() ? "" : " (" + m.last_error + ")",

@@ -1,13 +1,13 @@
 #include "engine/system.hpp"
 
+#include "engine/instant.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
-
-#include "engine/instant.hpp"
 
 namespace tcsim::engine {
 
@@ -39,8 +39,7 @@ int Layout::find(const std::string& name) const {
 
 int Layout::require(const std::string& name, const std::string& who) const {
   const int k = find(name);
-  if (k < 0)
-    throw std::runtime_error(fmt::format("{}: needs '{}', which no component declares", who, name));
+  if (k < 0) throw std::runtime_error(fmt::format("{}: needs '{}', which no component declares", who, name));
   return k;
 }
 
@@ -96,8 +95,7 @@ void System::finalise() {
     slots.reserve(per_comp[c].size());
     for (auto [r, col] : per_comp[c]) {
       const long key = col * n + r;
-      slots.push_back(
-          static_cast<int>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin()));
+      slots.push_back(static_cast<int>(std::lower_bound(keys.begin(), keys.end(), key) - keys.begin()));
     }
     comps_[c]->set_slots(std::move(slots));
   }
@@ -279,8 +277,8 @@ std::string ResidualReport::str(int max_lines) const {
   return s;
 }
 
-void System::signals(double t, const double* y, const double* yp, double* out,
-                     const std::vector<int>& owners, const std::vector<char>& picked) const {
+void System::signals(double t, const double* y, const double* yp, double* out, const std::vector<int>& owners,
+                     const std::vector<char>& picked) const {
   for (int c : owners)
     comps_[c]->picked_signals(t, y, yp, picked.data() + signal_offset_[c], out + signal_offset_[c]);
 }
@@ -296,8 +294,7 @@ int System::signal_owner(int signal) const {
 
 void System::signals(double t, const double* y, const double* yp, double* out) const {
   for (size_t c = 0; c < comps_.size(); ++c)
-    if (signal_offset_[c + 1] > signal_offset_[c])
-      comps_[c]->signals(t, y, yp, out + signal_offset_[c]);
+    if (signal_offset_[c + 1] > signal_offset_[c]) comps_[c]->signals(t, y, yp, out + signal_offset_[c]);
 }
 
 }  // namespace tcsim::engine

@@ -93,8 +93,8 @@ class System {
   // Only the signals of `owners` (component indices, from signal_owner), each at its place in out;
   // of those, only the ones with picked[j] != 0 (j over signal_names()) need be computed
   // (Component::picked_signals): the others in out are left as they were.
-  void signals(double t, const double* y, const double* yp, double* out,
-               const std::vector<int>& owners, const std::vector<char>& picked) const;
+  void signals(double t, const double* y, const double* yp, double* out, const std::vector<int>& owners,
+               const std::vector<char>& picked) const;
   int signal_owner(int signal) const;  // index of the component computing signal_names()[signal]
 
  private:
